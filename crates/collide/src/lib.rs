@@ -1,0 +1,1 @@
+//! Self-collision and obstacle checks of kinematic chains. (Filled by the `collide` issue.)

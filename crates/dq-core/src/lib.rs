@@ -1,0 +1,34 @@
+//! # dq-core — dual-quaternion algebra for rigid-body kinematics
+//!
+//! The algebra the rest of dqk stands on, in f64 throughout:
+//!
+//! - [`Quaternion`]: Hamilton quaternions (rotations when unit), stored as `[w, x, y, z]`;
+//! - [`DualQuaternion`]: general dual quaternions `real + ε dual`, for algebra;
+//! - [`UnitDualQuaternion`]: rigid transforms `q_r + ε ½ t q_r`, with the specialised
+//!   products forward kinematics uses ([`UnitDualQuaternion::mul_rot_z`] and friends);
+//! - [`sin_cos`]: an inlinable sine/cosine pair for the joint angles.
+//!
+//! Conventions: `a * b` applies `b` first; `q` and `−q` are the same rotation, so pose
+//! comparison ([`UnitDualQuaternion::approx_eq`], [`UnitDualQuaternion::distance`]) ignores
+//! the sign. Constructors from user data validate and return [`DqError`]; nothing panics.
+//!
+//! ```
+//! use dq_core::{Quaternion, UnitDualQuaternion};
+//! // A joint: rotate 90° about z, then move 1 along x.
+//! let joint = UnitDualQuaternion::from_rotation_translation(
+//!     Quaternion::rot_z(std::f64::consts::FRAC_PI_2), [1.0, 0.0, 0.0]);
+//! let p = (joint * joint).transform_point([0.0, 0.0, 0.0]);
+//! assert!((p[0] - 1.0).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
+//! ```
+
+mod dual_quaternion;
+mod error;
+mod quaternion;
+mod trig;
+mod unit_dual_quaternion;
+
+pub use dual_quaternion::DualQuaternion;
+pub use error::DqError;
+pub use quaternion::Quaternion;
+pub use trig::sin_cos;
+pub use unit_dual_quaternion::UnitDualQuaternion;

@@ -1,0 +1,127 @@
+//! Fast, accurate `sin`/`cos` of one angle at once.
+//!
+//! Forward kinematics needs one sine/cosine pair per joint, and a libm `sin_cos` call costs
+//! about as much as the whole rest of a six-joint product. The standard library offers no
+//! inlinable f64 `sin_cos` and the `libm` crate is a port of the same out-of-line routines,
+//! so this module writes the pair by hand: Cody–Waite reduction by π/2 and the minimax
+//! polynomials of fdlibm's `__kernel_sin` / `__kernel_cos` (coefficients published by Sun
+//! Microsystems with fdlibm, freely usable). The result is within about one unit in the
+//! last place of the correctly rounded value for |x| ≤ 1e5; larger or non-finite arguments
+//! fall back to the standard library.
+
+/// π/2 split into a 33-bit head (so `k * PIO2_HI` is exact for |k| < 2^20) and a tail.
+const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
+/// Second part of π/2: `PIO2_HI + PIO2_MID` is π/2 to about 2^-86.
+const PIO2_MID: f64 = 6.077_100_506_303_965_976_6e-11;
+/// Third part of π/2, for the last bits of the reduction.
+const PIO2_LO: f64 = 2.022_266_248_795_950_631_54e-21;
+/// 2/π.
+const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
+/// Largest |x| reduced by the fast path; beyond it the three-part reduction loses bits.
+const FAST_LIMIT: f64 = 1.0e5;
+
+const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+const S3: f64 = -1.984_126_982_985_794_931_34e-4;
+const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+
+const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+const C3: f64 = 2.480_158_728_947_672_941_78e-5;
+const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+const C5: f64 = 2.087_572_321_298_174_827_90e-9;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// Sine and cosine of `r` for |r| ≤ π/4.
+#[inline(always)]
+fn kernel(r: f64) -> (f64, f64) {
+    let z = r * r;
+    let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    let p = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let c = w + (((1.0 - w) - hz) + z * p);
+    (s, c)
+}
+
+/// Returns `(sin x, cos x)`.
+///
+/// Agrees with [`f64::sin_cos`] to about one unit in the last place and is several times
+/// faster, because it inlines into the caller and shares the argument reduction.
+///
+/// ```
+/// let (s, c) = dq_core::sin_cos(0.5);
+/// assert!((s - 0.5f64.sin()).abs() < 1e-16);
+/// assert!((c - 0.5f64.cos()).abs() < 1e-16);
+/// ```
+#[inline]
+#[must_use]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    // `!(a <= b)` is also true for NaN, which the standard library then handles.
+    if !(x.abs() <= FAST_LIMIT) {
+        return x.sin_cos();
+    }
+    let k = (x * TWO_OVER_PI).round();
+    let r = ((x - k * PIO2_HI) - k * PIO2_MID) - k * PIO2_LO;
+    let (s, c) = kernel(r);
+    // Quadrant k mod 4 rotates (s, c) by k quarter turns.
+    match (k as i64) & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ulps(a: f64, b: f64) -> f64 {
+        let scale = b.abs().max(f64::MIN_POSITIVE);
+        (a - b).abs() / (scale * f64::EPSILON)
+    }
+
+    #[test]
+    fn agrees_with_std_over_a_dense_grid() {
+        let mut worst_abs: f64 = 0.0;
+        let n = 200_000;
+        for i in 0..=n {
+            let x = -40.0 + 80.0 * f64::from(i) / f64::from(n);
+            let (s, c) = sin_cos(x);
+            let (se, ce) = x.sin_cos();
+            worst_abs = worst_abs.max((s - se).abs()).max((c - ce).abs());
+        }
+        assert!(worst_abs <= 2.3e-16, "worst absolute error {worst_abs:e}");
+    }
+
+    #[test]
+    fn relative_accuracy_near_zero_and_at_quadrant_edges() {
+        for &x in &[1e-300, 1e-20, 1e-8, 1e-3, 0.785, 0.786, 1.5707, 3.14159, -2.0, 6.283] {
+            let (s, c) = sin_cos(x);
+            let (se, ce) = f64::sin_cos(x);
+            assert!(ulps(s, se) <= 2.0, "sin({x}) off by {} ulp", ulps(s, se));
+            assert!((c - ce).abs() <= 2.3e-16, "cos({x})");
+        }
+    }
+
+    #[test]
+    fn large_and_non_finite_arguments_fall_back() {
+        for &x in &[1e6, -3e9, 1e300] {
+            assert_eq!(sin_cos(x), x.sin_cos());
+        }
+        let (s, c) = sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(f64::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
+    }
+
+    #[test]
+    fn exact_values() {
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        let (s, c) = sin_cos(core::f64::consts::FRAC_PI_2);
+        assert!((s - 1.0).abs() < 1e-16 && c.abs() < 1e-16);
+    }
+}
