@@ -57,4 +57,12 @@ pub enum DqError {
         /// The last row that was found.
         row: [f64; 4],
     },
+    /// A rotation axis is not of unit length (within the tolerance) or is zero.
+    #[error("rotation axis norm {norm} differs from 1 by more than the tolerance {tolerance}")]
+    NotUnitAxis {
+        /// The norm of the axis that was given.
+        norm: f64,
+        /// The tolerance on `|norm - 1|` that was exceeded.
+        tolerance: f64,
+    },
 }

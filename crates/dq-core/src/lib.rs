@@ -6,7 +6,14 @@
 //! - [`DualQuaternion`]: general dual quaternions `real + ε dual`, for algebra;
 //! - [`UnitDualQuaternion`]: rigid transforms `q_r + ε ½ t q_r`, with the specialised
 //!   products forward kinematics uses ([`UnitDualQuaternion::mul_rot_z`] and friends);
-//! - [`sin_cos`]: an inlinable sine/cosine pair for the joint angles.
+//! - [`sin_cos`]: an inlinable sine/cosine pair for the joint angles;
+//! - [`DualNumber`]: `re + ε du`, the norm of a dual quaternion;
+//! - [`Screw`]: screw parameters (Chasles), behind the dual-quaternion [`log`](UnitDualQuaternion::log),
+//!   [`exp`](UnitDualQuaternion::exp), [`powf`](UnitDualQuaternion::powf) and
+//!   [`sclerp`](UnitDualQuaternion::sclerp);
+//! - [`pair`]: the thesis's quaternion–vector pair formulas (inverse, product);
+//! - conversions to rotation matrices, `[R | t]` and homogeneous matrices, axis–angle, and
+//!   nalgebra's `Quaternion`, `UnitQuaternion`, `Isometry3`, `Matrix4`, `UnitDualQuaternion`.
 //!
 //! Conventions: `a * b` applies `b` first; `q` and `−q` are the same rotation, so pose
 //! comparison ([`UnitDualQuaternion::approx_eq`], [`UnitDualQuaternion::distance`]) ignores
@@ -21,14 +28,25 @@
 //! assert!((p[0] - 1.0).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
 //! ```
 
+mod dual_number;
 mod dual_quaternion;
+mod dual_quaternion_ops;
 mod error;
+mod nalgebra_interop;
+pub mod pair;
 mod quaternion;
+mod quaternion_conversion;
+mod quaternion_log_exp;
+mod screw;
 mod trig;
+mod udq_conversion;
 mod unit_dual_quaternion;
 
+pub use dual_number::DualNumber;
 pub use dual_quaternion::DualQuaternion;
 pub use error::DqError;
+pub use nalgebra_interop::CONVERSION_TOLERANCE;
 pub use quaternion::Quaternion;
+pub use screw::Screw;
 pub use trig::sin_cos;
 pub use unit_dual_quaternion::UnitDualQuaternion;

@@ -189,7 +189,7 @@ impl Quaternion {
     /// ```
     /// use dq_core::Quaternion;
     /// let q = Quaternion::new(0.0, 3.0, 0.0, 4.0).normalize().unwrap();
-    /// assert_eq!(q, Quaternion::new(0.0, 0.6, 0.0, 0.8));
+    /// assert!((q - Quaternion::new(0.0, 0.6, 0.0, 0.8)).norm() < 2e-16); // one ulp of 0.6
     /// ```
     #[inline]
     #[must_use]
@@ -462,4 +462,16 @@ impl Neg for Quaternion {
     fn neg(self) -> Self {
         Self::new(-self.w, -self.x, -self.y, -self.z)
     }
+}
+
+/// The dot product `a · b` of two 3-vectors.
+#[inline(always)]
+pub(crate) fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The Euclidean norm of a 3-vector.
+#[inline(always)]
+pub(crate) fn norm3(a: [f64; 3]) -> f64 {
+    dot3(a, a).sqrt()
 }

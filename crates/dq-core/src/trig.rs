@@ -9,6 +9,9 @@
 //! last place of the correctly rounded value for |x| ≤ 1e5; larger or non-finite arguments
 //! fall back to the standard library.
 
+// The constants are fdlibm's published values, kept digit for digit.
+#![allow(clippy::excessive_precision)]
+
 /// π/2 split into a 33-bit head (so `k * PIO2_HI` is exact for |k| < 2^20) and a tail.
 const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
 /// Second part of π/2: `PIO2_HI + PIO2_MID` is π/2 to about 2^-86.
@@ -59,8 +62,8 @@ fn kernel(r: f64) -> (f64, f64) {
 #[inline]
 #[must_use]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    // `!(a <= b)` is also true for NaN, which the standard library then handles.
-    if !(x.abs() <= FAST_LIMIT) {
+    // NaN, infinities and huge arguments go to the standard library.
+    if x.is_nan() || x.abs() > FAST_LIMIT {
         return x.sin_cos();
     }
     let k = (x * TWO_OVER_PI).round();
@@ -98,8 +101,11 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::approx_constant)] // deliberately near (not at) π/2, π, 2π
     fn relative_accuracy_near_zero_and_at_quadrant_edges() {
-        for &x in &[1e-300, 1e-20, 1e-8, 1e-3, 0.785, 0.786, 1.5707, 3.14159, -2.0, 6.283] {
+        for &x in &[
+            1e-300, 1e-20, 1e-8, 1e-3, 0.785, 0.786, 1.5707, 3.14159, -2.0, 6.283,
+        ] {
             let (s, c) = sin_cos(x);
             let (se, ce) = f64::sin_cos(x);
             assert!(ulps(s, se) <= 2.0, "sin({x}) off by {} ulp", ulps(s, se));

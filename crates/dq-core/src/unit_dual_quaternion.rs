@@ -150,7 +150,7 @@ impl UnitDualQuaternion {
     /// Projects any dual quaternion with a non-zero real part onto the nearest rigid
     /// transform: `real / |real|`, and the dual part made orthogonal to it and scaled
     /// consistently. Restores both `|real| = 1` and `real · dual = 0`.
-    fn normalize_parts(real: Quaternion, dual: Quaternion) -> Self {
+    pub(crate) fn normalize_parts(real: Quaternion, dual: Quaternion) -> Self {
         let n2 = real.norm_squared();
         let n = n2.sqrt();
         let inv = 1.0 / n;
@@ -249,6 +249,61 @@ impl UnitDualQuaternion {
         Self {
             real: self.real.conjugate(),
             dual: self.dual.conjugate(),
+        }
+    }
+
+    /// The quaternion conjugate `r* + ε d*`, which for a unit dual quaternion is the inverse
+    /// transform (same as [`UnitDualQuaternion::inverse`]).
+    ///
+    /// ```
+    /// use dq_core::{Quaternion, UnitDualQuaternion};
+    /// let t = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_x(0.7), [1.0, 2.0, 3.0]);
+    /// assert_eq!(t.conjugate(), t.inverse());
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn conjugate(self) -> Self {
+        self.inverse()
+    }
+
+    /// The dual-number conjugate `r − ε d`: the same rotation with the translation negated
+    /// (still a rigid transform).
+    ///
+    /// ```
+    /// use dq_core::{Quaternion, UnitDualQuaternion};
+    /// let q = Quaternion::rot_x(0.7);
+    /// let t = UnitDualQuaternion::from_rotation_translation(q, [1.0, 2.0, 3.0]);
+    /// let back = UnitDualQuaternion::from_rotation_translation(q, [-1.0, -2.0, -3.0]);
+    /// assert!(t.dual_conjugate().approx_eq(back, 1e-15));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn dual_conjugate(self) -> Self {
+        Self {
+            real: self.real,
+            dual: -self.dual,
+        }
+    }
+
+    /// The combined conjugate `r* − ε d*` (quaternion and dual conjugation at once): the
+    /// inverse rotation followed by the original translation. With it, a point `1 + ε p`
+    /// transforms as `Q (1 + ε p) Q̄`.
+    ///
+    /// ```
+    /// use dq_core::{DualQuaternion, Quaternion, UnitDualQuaternion};
+    /// let t = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_z(0.4), [1.0, 2.0, 3.0]);
+    /// let p = [0.5, -1.0, 2.0];
+    /// let point = DualQuaternion::new(Quaternion::IDENTITY, Quaternion::pure(p));
+    /// let moved = t.to_dual_quaternion() * point * t.combined_conjugate().to_dual_quaternion();
+    /// let expect = t.transform_point(p);
+    /// assert!((0..3).all(|i| (moved.dual.vector()[i] - expect[i]).abs() < 1e-15));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn combined_conjugate(self) -> Self {
+        Self {
+            real: self.real.conjugate(),
+            dual: -self.dual.conjugate(),
         }
     }
 
