@@ -1,0 +1,203 @@
+//! Forward kinematics: the dual-quaternion fast path and the homogeneous-matrix reference.
+
+use dq_core::UnitDualQuaternion;
+use nalgebra::Matrix4;
+
+use crate::steps::Iso;
+use crate::{Chain, ChainError};
+
+impl Chain {
+    #[inline]
+    fn check_joint_count(&self, q: &[f64]) -> Result<(), ChainError> {
+        if q.len() == self.dq_steps.len() {
+            Ok(())
+        } else {
+            Err(ChainError::JointCount {
+                expected: self.dq_steps.len(),
+                found: q.len(),
+            })
+        }
+    }
+
+    /// The pose after the first `q.len()` moving joints (no tip offset).
+    #[inline(always)]
+    fn dq_prefix(&self, q: &[f64]) -> UnitDualQuaternion {
+        let mut t = UnitDualQuaternion::IDENTITY;
+        for (step, &qi) in self.dq_steps.iter().zip(q) {
+            t = step.apply(t, qi);
+        }
+        t
+    }
+
+    #[inline(always)]
+    fn matrix_prefix(&self, q: &[f64]) -> Iso {
+        let mut t = Iso::IDENTITY;
+        for (step, &qi) in self.matrix_steps.iter().zip(q) {
+            step.apply(&mut t, qi);
+        }
+        t
+    }
+
+    /// Forward kinematics: the pose of the tip link in the base frame, as a unit dual
+    /// quaternion. One half-angle `sin_cos` per revolute joint, no allocation.
+    ///
+    /// # Errors
+    /// [`ChainError::JointCount`] if `q.len()` differs from [`Chain::dof`].
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.0, 1.0, 0.0, 0.0)]).unwrap();
+    /// let p = arm.fk(&[std::f64::consts::FRAC_PI_2]).unwrap().translation();
+    /// assert!(p[0].abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
+    /// assert!(arm.fk(&[0.0, 0.0]).is_err());
+    /// ```
+    #[inline]
+    pub fn fk(&self, q: &[f64]) -> Result<UnitDualQuaternion, ChainError> {
+        self.check_joint_count(q)?;
+        Ok(self.dq_tip.apply(self.dq_prefix(q)))
+    }
+
+    /// The pose of every link in [`Chain::links`] order into `out`, in one pass.
+    ///
+    /// # Errors
+    /// [`ChainError::JointCount`] for a wrong `q` length, [`ChainError::BufferLength`] if
+    /// `out.len()` differs from `links().len()`.
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// use dq_core::UnitDualQuaternion;
+    /// let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.0, 1.0, 0.0, 0.0)]).unwrap();
+    /// let mut poses = [UnitDualQuaternion::IDENTITY; 2];
+    /// arm.fk_all(&[0.0], &mut poses).unwrap();
+    /// assert_eq!(poses[1].translation(), [1.0, 0.0, 0.0]);
+    /// ```
+    pub fn fk_all(&self, q: &[f64], out: &mut [UnitDualQuaternion]) -> Result<(), ChainError> {
+        self.check_joint_count(q)?;
+        if out.len() != self.links.len() {
+            return Err(ChainError::BufferLength {
+                expected: self.links.len(),
+                found: out.len(),
+            });
+        }
+        let mut pending = self.links.iter().zip(out.iter_mut()).peekable();
+        let mut t = UnitDualQuaternion::IDENTITY;
+        let mut done = 0;
+        loop {
+            while let Some((link, slot)) = pending.next_if(|(l, _)| l.joints_before == done) {
+                *slot = link.dq_step.apply(t);
+            }
+            let (Some(step), Some(&qi)) = (self.dq_steps.get(done), q.get(done)) else {
+                break;
+            };
+            t = step.apply(t, qi);
+            done += 1;
+        }
+        Ok(())
+    }
+
+    /// The pose of the link called `name` (any link of [`Chain::links`]) in the base frame.
+    ///
+    /// # Errors
+    /// [`ChainError::UnknownLink`] if the chain has no such link, [`ChainError::JointCount`]
+    /// for a wrong `q` length.
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.0, 1.0, 0.0, 0.0)]).unwrap();
+    /// assert_eq!(arm.link_pose(&[0.0], "link_1").unwrap().translation(), [1.0, 0.0, 0.0]);
+    /// assert!(arm.link_pose(&[0.0], "flange").is_err());
+    /// ```
+    pub fn link_pose(&self, q: &[f64], name: &str) -> Result<UnitDualQuaternion, ChainError> {
+        self.check_joint_count(q)?;
+        let link = self.find_link(name)?;
+        let prefix = q.get(..link.joints_before).unwrap_or(q);
+        Ok(link.dq_step.apply(self.dq_prefix(prefix)))
+    }
+
+    fn find_link(&self, name: &str) -> Result<&crate::Link, ChainError> {
+        self.links
+            .iter()
+            .find(|l| l.name == name)
+            .ok_or_else(|| ChainError::UnknownLink {
+                link: name.to_owned(),
+                role: "queried",
+            })
+    }
+
+    /// Reference forward kinematics with homogeneous matrices (nalgebra), computed from
+    /// the model's independently built matrix constants: the tip pose as a 4×4 matrix.
+    ///
+    /// # Errors
+    /// [`ChainError::JointCount`] if `q.len()` differs from [`Chain::dof`].
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.0, 1.0, 0.0, 0.0)]).unwrap();
+    /// let m = arm.fk_matrix(&[std::f64::consts::FRAC_PI_2]).unwrap();
+    /// assert!((m[(1, 3)] - 1.0).abs() < 1e-15 && (m[(1, 0)] - 1.0).abs() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn fk_matrix(&self, q: &[f64]) -> Result<Matrix4<f64>, ChainError> {
+        self.check_joint_count(q)?;
+        let mut t = self.matrix_prefix(q);
+        self.matrix_tip.apply(&mut t);
+        Ok(t.to_matrix4())
+    }
+
+    /// Reference counterpart of [`Chain::fk_all`]: every link pose as a 4×4 matrix.
+    ///
+    /// # Errors
+    /// As [`Chain::fk_all`].
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.0, 1.0, 0.0, 0.0)]).unwrap();
+    /// let mut poses = [nalgebra::Matrix4::identity(); 2];
+    /// arm.fk_all_matrix(&[0.0], &mut poses).unwrap();
+    /// assert_eq!(poses[1][(0, 3)], 1.0);
+    /// ```
+    pub fn fk_all_matrix(&self, q: &[f64], out: &mut [Matrix4<f64>]) -> Result<(), ChainError> {
+        self.check_joint_count(q)?;
+        if out.len() != self.links.len() {
+            return Err(ChainError::BufferLength {
+                expected: self.links.len(),
+                found: out.len(),
+            });
+        }
+        let mut pending = self.links.iter().zip(out.iter_mut()).peekable();
+        let mut t = Iso::IDENTITY;
+        let mut done = 0;
+        loop {
+            while let Some((link, slot)) = pending.next_if(|(l, _)| l.joints_before == done) {
+                let mut pose = t;
+                link.matrix_step.apply(&mut pose);
+                *slot = pose.to_matrix4();
+            }
+            let (Some(step), Some(&qi)) = (self.matrix_steps.get(done), q.get(done)) else {
+                break;
+            };
+            step.apply(&mut t, qi);
+            done += 1;
+        }
+        Ok(())
+    }
+
+    /// Reference counterpart of [`Chain::link_pose`].
+    ///
+    /// # Errors
+    /// As [`Chain::link_pose`].
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.0, 1.0, 0.0, 0.0)]).unwrap();
+    /// assert_eq!(arm.link_pose_matrix(&[0.0], "link_1").unwrap()[(0, 3)], 1.0);
+    /// ```
+    pub fn link_pose_matrix(&self, q: &[f64], name: &str) -> Result<Matrix4<f64>, ChainError> {
+        self.check_joint_count(q)?;
+        let link = self.find_link(name)?;
+        let prefix = q.get(..link.joints_before).unwrap_or(q);
+        let mut t = self.matrix_prefix(prefix);
+        link.matrix_step.apply(&mut t);
+        Ok(t.to_matrix4())
+    }
+}

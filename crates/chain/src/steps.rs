@@ -1,0 +1,367 @@
+//! The specialised products of forward kinematics, precomputed once per chain.
+//!
+//! Two independent representations of the same constants live here: unit dual quaternions
+//! (the fast path) and rotation matrix + translation pairs built with nalgebra (the
+//! reference path). Each is classified on its own data into the cheapest product that
+//! reproduces it: a pure translation, a rotation about a coordinate axis by a known angle,
+//! or a general rotation.
+
+use dq_core::{Quaternion, UnitDualQuaternion, sin_cos};
+use nalgebra::{Matrix3, Matrix4, Vector3};
+
+/// Components of a unit rotation (quaternion or matrix entries) at or below this magnitude
+/// are rounding residue of angles like π (cos(π/2) ≈ 6e-17) and are treated as zero when
+/// choosing a specialised product. Well below any geometric offset a URDF can express.
+const SNAP: f64 = 1e-15;
+
+/// A rigid transform as a rotation matrix and a translation, `p ↦ R p + t` (the reference
+/// representation, built without dq-core).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Iso {
+    pub(crate) r: Matrix3<f64>,
+    pub(crate) t: Vector3<f64>,
+}
+
+impl Iso {
+    pub(crate) const IDENTITY: Self = Self {
+        r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+        t: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// `Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`: a URDF origin.
+    pub(crate) fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
+        Self {
+            r: matrix_rot_z(rpy[2]) * matrix_rot_y(rpy[1]) * matrix_rot_x(rpy[0]),
+            t: Vector3::new(xyz[0], xyz[1], xyz[2]),
+        }
+    }
+
+    pub(crate) fn translation(v: [f64; 3]) -> Self {
+        Self {
+            r: Matrix3::identity(),
+            t: Vector3::new(v[0], v[1], v[2]),
+        }
+    }
+
+    pub(crate) fn rot_x(angle: f64) -> Self {
+        Self {
+            r: matrix_rot_x(angle),
+            t: Vector3::zeros(),
+        }
+    }
+
+    pub(crate) fn rot_z(angle: f64) -> Self {
+        Self {
+            r: matrix_rot_z(angle),
+            t: Vector3::zeros(),
+        }
+    }
+
+    /// The same transform as a unit dual quaternion's data would give, converted with
+    /// nalgebra's quaternion code (used only for user-supplied tool transforms).
+    pub(crate) fn from_dual_quaternion(t: UnitDualQuaternion) -> Self {
+        let (r, d) = (t.real(), t.dual());
+        let qr = nalgebra::Quaternion::new(r.w, r.x, r.y, r.z);
+        let qd = nalgebra::Quaternion::new(d.w, d.x, d.y, d.z);
+        let tq = (qd * qr.conjugate()) * 2.0;
+        let rot = nalgebra::UnitQuaternion::new_normalize(qr).to_rotation_matrix();
+        Self {
+            r: rot.into_inner(),
+            t: Vector3::new(tq.i, tq.j, tq.k),
+        }
+    }
+
+    pub(crate) fn inverse(self) -> Self {
+        let rt = self.r.transpose();
+        Self {
+            r: rt,
+            t: -(rt * self.t),
+        }
+    }
+
+    pub(crate) fn to_matrix4(self) -> Matrix4<f64> {
+        let mut m = Matrix4::identity();
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&self.r);
+        m.fixed_view_mut::<3, 1>(0, 3).copy_from(&self.t);
+        m
+    }
+}
+
+impl core::ops::Mul for Iso {
+    type Output = Self;
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        Self {
+            r: self.r * o.r,
+            t: self.t + self.r * o.t,
+        }
+    }
+}
+
+fn matrix_rot_x(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+
+fn matrix_rot_y(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+fn matrix_rot_z(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// Rodrigues' formula `I + s K + (1 − c) K²` for the unit `axis`, with `c = cos θ`,
+/// `s = sin θ`.
+#[inline(always)]
+fn matrix_axis_angle(axis: [f64; 3], c: f64, s: f64) -> Matrix3<f64> {
+    let [x, y, z] = axis;
+    let v = 1.0 - c;
+    Matrix3::new(
+        c + x * x * v,
+        x * y * v - z * s,
+        x * z * v + y * s,
+        y * x * v + z * s,
+        c + y * y * v,
+        y * z * v - x * s,
+        z * x * v - y * s,
+        z * y * v + x * s,
+        c + z * z * v,
+    )
+}
+
+/// A URDF origin as a unit dual quaternion: `Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`.
+pub(crate) fn dq_from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> UnitDualQuaternion {
+    let r = Quaternion::rot_z(rpy[2]) * Quaternion::rot_y(rpy[1]) * Quaternion::rot_x(rpy[0]);
+    UnitDualQuaternion::from_rotation_translation(r, xyz)
+}
+
+/// A unit vector along a coordinate axis, if `axis` is exactly one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum AxisKind {
+    X(f64),
+    Y(f64),
+    Z(f64),
+    General([f64; 3]),
+}
+
+impl AxisKind {
+    pub(crate) fn of(axis: [f64; 3]) -> Self {
+        match axis {
+            [x, 0.0, 0.0] if x.abs() == 1.0 => Self::X(x),
+            [0.0, y, 0.0] if y.abs() == 1.0 => Self::Y(y),
+            [0.0, 0.0, z] if z.abs() == 1.0 => Self::Z(z),
+            a => Self::General(a),
+        }
+    }
+}
+
+/// The rotation part of a constant, as a dual-quaternion product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum DqRotation {
+    Identity,
+    /// Rotation about x with half-angle cosine and sine.
+    X(f64, f64),
+    Y(f64, f64),
+    Z(f64, f64),
+    General(Quaternion),
+}
+
+/// A constant transform `Trans(t) · Rot` as the cheapest dual-quaternion product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct DqConstant {
+    translation: Option<[f64; 3]>,
+    rotation: DqRotation,
+}
+
+/// `(c, s)` scaled to unit length.
+fn unit_pair(c: f64, s: f64) -> (f64, f64) {
+    let n = c.hypot(s);
+    (c / n, s / n)
+}
+
+impl DqConstant {
+    pub(crate) fn of(t: UnitDualQuaternion) -> Self {
+        let r = t.real();
+        let v = t.translation();
+        let translation = (v != [0.0; 3]).then_some(v);
+        let small = |x: f64| x.abs() <= SNAP;
+        let rotation = if small(r.x) && small(r.y) && small(r.z) && r.w > 0.0 {
+            DqRotation::Identity
+        } else if small(r.y) && small(r.z) {
+            let (c, s) = unit_pair(r.w, r.x);
+            DqRotation::X(c, s)
+        } else if small(r.x) && small(r.z) {
+            let (c, s) = unit_pair(r.w, r.y);
+            DqRotation::Y(c, s)
+        } else if small(r.x) && small(r.y) {
+            let (c, s) = unit_pair(r.w, r.z);
+            DqRotation::Z(c, s)
+        } else {
+            DqRotation::General(r)
+        };
+        Self {
+            translation,
+            rotation,
+        }
+    }
+
+    /// `t · self`.
+    #[inline(always)]
+    pub(crate) fn apply(&self, t: UnitDualQuaternion) -> UnitDualQuaternion {
+        let t = match self.translation {
+            Some(v) => t.mul_translation(v),
+            None => t,
+        };
+        match self.rotation {
+            DqRotation::Identity => t,
+            DqRotation::X(c, s) => t.mul_rot_x(c, s),
+            DqRotation::Y(c, s) => t.mul_rot_y(c, s),
+            DqRotation::Z(c, s) => t.mul_rot_z(c, s),
+            DqRotation::General(q) => t.mul_rotation(q),
+        }
+    }
+}
+
+/// One moving joint of the fast path: its constant origin, then its motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct DqJointStep {
+    pub(crate) origin: DqConstant,
+    pub(crate) axis: AxisKind,
+    pub(crate) prismatic: bool,
+}
+
+impl DqJointStep {
+    /// `t · origin · motion(q)`: one half-angle `sin_cos` for a revolute joint.
+    #[inline(always)]
+    pub(crate) fn apply(&self, t: UnitDualQuaternion, q: f64) -> UnitDualQuaternion {
+        let t = self.origin.apply(t);
+        if self.prismatic {
+            let a = match self.axis {
+                AxisKind::X(sign) => [sign, 0.0, 0.0],
+                AxisKind::Y(sign) => [0.0, sign, 0.0],
+                AxisKind::Z(sign) => [0.0, 0.0, sign],
+                AxisKind::General(a) => a,
+            };
+            return t.mul_translation([q * a[0], q * a[1], q * a[2]]);
+        }
+        let (s, c) = sin_cos(0.5 * q);
+        match self.axis {
+            AxisKind::X(sign) => t.mul_rot_x(c, sign * s),
+            AxisKind::Y(sign) => t.mul_rot_y(c, sign * s),
+            AxisKind::Z(sign) => t.mul_rot_z(c, sign * s),
+            AxisKind::General(a) => {
+                t.mul_rotation(Quaternion::new(c, s * a[0], s * a[1], s * a[2]))
+            }
+        }
+    }
+}
+
+/// The rotation part of a constant, as a matrix product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum MatrixRotation {
+    Identity,
+    /// Rotation about x with full-angle cosine and sine.
+    X(f64, f64),
+    Y(f64, f64),
+    Z(f64, f64),
+    General(Matrix3<f64>),
+}
+
+/// A constant transform as the cheapest matrix product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct MatrixConstant {
+    translation: Option<Vector3<f64>>,
+    rotation: MatrixRotation,
+}
+
+impl MatrixConstant {
+    pub(crate) fn of(iso: Iso) -> Self {
+        let m = iso.r;
+        let translation = (iso.t != Vector3::zeros()).then_some(iso.t);
+        let small = |x: f64| x.abs() <= SNAP;
+        // Off-diagonal entries that must vanish for a rotation about each axis.
+        let about_x = small(m[(0, 1)]) && small(m[(0, 2)]) && small(m[(1, 0)]) && small(m[(2, 0)]);
+        let about_y = small(m[(0, 1)]) && small(m[(1, 0)]) && small(m[(1, 2)]) && small(m[(2, 1)]);
+        let about_z = small(m[(0, 2)]) && small(m[(2, 0)]) && small(m[(1, 2)]) && small(m[(2, 1)]);
+        let rotation = if about_x && about_y && about_z && m.diagonal().iter().all(|d| *d > 0.0) {
+            MatrixRotation::Identity
+        } else if about_x && m[(0, 0)] > 0.0 {
+            let (c, s) = unit_pair(m[(1, 1)], m[(2, 1)]);
+            MatrixRotation::X(c, s)
+        } else if about_y && m[(1, 1)] > 0.0 {
+            let (c, s) = unit_pair(m[(0, 0)], m[(0, 2)]);
+            MatrixRotation::Y(c, s)
+        } else if about_z && m[(2, 2)] > 0.0 {
+            let (c, s) = unit_pair(m[(0, 0)], m[(1, 0)]);
+            MatrixRotation::Z(c, s)
+        } else {
+            MatrixRotation::General(m)
+        };
+        Self {
+            translation,
+            rotation,
+        }
+    }
+
+    /// `iso · self`.
+    #[inline(always)]
+    pub(crate) fn apply(&self, iso: &mut Iso) {
+        if let Some(v) = self.translation {
+            iso.t += iso.r * v;
+        }
+        match self.rotation {
+            MatrixRotation::Identity => {}
+            MatrixRotation::X(c, s) => rotate_columns(&mut iso.r, 1, 2, c, s),
+            MatrixRotation::Y(c, s) => rotate_columns(&mut iso.r, 2, 0, c, s),
+            MatrixRotation::Z(c, s) => rotate_columns(&mut iso.r, 0, 1, c, s),
+            MatrixRotation::General(m) => iso.r *= m,
+        }
+    }
+}
+
+/// `R ← R · Rot` for a rotation by (c, s) in the plane of columns `i → j` (the two columns a
+/// coordinate-axis rotation touches): `col_i' = c col_i + s col_j`, `col_j' = c col_j − s col_i`.
+#[inline(always)]
+fn rotate_columns(r: &mut Matrix3<f64>, i: usize, j: usize, c: f64, s: f64) {
+    for row in 0..3 {
+        let (a, b) = (r[(row, i)], r[(row, j)]);
+        r[(row, i)] = c * a + s * b;
+        r[(row, j)] = c * b - s * a;
+    }
+}
+
+/// One moving joint of the reference path.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct MatrixJointStep {
+    pub(crate) origin: MatrixConstant,
+    pub(crate) axis: AxisKind,
+    pub(crate) prismatic: bool,
+}
+
+impl MatrixJointStep {
+    /// `iso ← iso · origin · motion(q)`: one full-angle `sin_cos` for a revolute joint.
+    #[inline(always)]
+    pub(crate) fn apply(&self, iso: &mut Iso, q: f64) {
+        self.origin.apply(iso);
+        if self.prismatic {
+            let a = match self.axis {
+                AxisKind::X(sign) => Vector3::new(sign, 0.0, 0.0),
+                AxisKind::Y(sign) => Vector3::new(0.0, sign, 0.0),
+                AxisKind::Z(sign) => Vector3::new(0.0, 0.0, sign),
+                AxisKind::General(a) => Vector3::new(a[0], a[1], a[2]),
+            };
+            iso.t += iso.r * (a * q);
+            return;
+        }
+        let (s, c) = sin_cos(q);
+        match self.axis {
+            AxisKind::X(sign) => rotate_columns(&mut iso.r, 1, 2, c, sign * s),
+            AxisKind::Y(sign) => rotate_columns(&mut iso.r, 2, 0, c, sign * s),
+            AxisKind::Z(sign) => rotate_columns(&mut iso.r, 0, 1, c, sign * s),
+            AxisKind::General(a) => iso.r *= matrix_axis_angle(a, c, s),
+        }
+    }
+}
