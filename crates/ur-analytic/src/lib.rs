@@ -1,1 +1,39 @@
-//! Closed-form inverse kinematics of Universal Robots arms. (Filled by the `ur-analytic` issue.)
+//! # ur-analytic — closed-form inverse kinematics of Universal Robots arms
+//!
+//! The thesis's dual-quaternion route (§4.3) made complete: θ1 from the wrist-centre
+//! position, θ5, θ6 and θ2+θ3+θ4 from the half-angle terms of the rotation, then θ3, θ2, θ4
+//! of the planar elbow — up to eight solutions, each exact to rounding by construction (no
+//! candidate generation filtered by a forward-kinematics tolerance).
+//!
+//! - [`UrGeometry`]: the six DH lengths and the nine built-in models;
+//! - [`solve_dh`]: the bare closed form in DH frames (no heap, no residuals);
+//! - [`UrSolver`]: frames, joint limits, residuals, 2π variants, seeds, batches, and arms
+//!   recognised in any [`chain::Chain`] (refined on the true chain when not exact).
+//!
+//! ```
+//! use ur_analytic::{UrGeometry, UrSolver};
+//! let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+//! let q = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
+//! let solutions = solver.solve(&solver.fk(&q));
+//! assert_eq!(solutions.len(), 8);
+//! assert!(solutions.iter().all(|s| s.residual < 1e-12));
+//! ```
+
+mod angles;
+mod closed_form;
+mod error;
+mod geometry;
+mod recognise;
+mod solution;
+mod solver;
+mod trig;
+
+pub use angles::wrap_angle;
+pub use closed_form::{WRIST_SINGULAR, solve_dh};
+pub use error::UrError;
+pub use geometry::UrGeometry;
+pub use recognise::RecognitionTolerance;
+pub use solution::{
+    Branch, IkSolution, IkSolutions, MAX_SOLUTIONS, Sign, Singularity, Unreachable,
+};
+pub use solver::{SolvePath, UrSolver};

@@ -1,0 +1,221 @@
+//! The closed-form solve in DH frames (base = frame 0, tool0 = frame 6), after the thesis's
+//! §4.3, with every sine and cosine carried algebraically and turned into an angle once.
+//!
+//! Mapping to the thesis (its `Q_i` are our per-joint dual quaternions in the DH frames):
+//! - θ1 (eq. 4.9–4.11): the frame-5 origin `p05 = p − d6·z6` is the translation of
+//!   `pose · Q6⁻¹ · Q5⁻¹`; it lies on the plane `z1 · p05 = d4`, whose two roots are the
+//!   shoulder branches.
+//! - θ5, θ6 and θ2+θ3+θ4 (eq. 4.13–4.28): the rotation of `Q1⁻¹ · pose` is
+//!   `Rz(θ234) · Ry(−θ5) · Rz(θ6)`; its quaternion terms are `cos(θ5/2)·(cos, sin)((θ234+θ6)/2)`
+//!   and `sin(θ5/2)·(sin, cos)((θ234−θ6)/2)` — the half-angle equations the thesis equates —
+//!   so two `atan2`s give the half-sum and half-difference, a third gives θ5.
+//! - θ3, θ2, θ4 (eq. 4.33–4.44): the frame-4 origin seen from frame 1 is the tip of the planar
+//!   two-link arm (a2, a3); θ4 is what is left of θ234.
+
+use dq_core::{Quaternion, UnitDualQuaternion, sin_cos};
+
+use crate::trig::atan2;
+use crate::{
+    Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry, wrap_angle,
+};
+
+/// |sin(θ5/2)| or |cos(θ5/2)| below this is a wrist singularity: θ6 is then ill-conditioned
+/// beyond 1e-6 rad (its error is about ε / |sin θ5|), so it is taken from the caller.
+pub const WRIST_SINGULAR: f64 = 1e-10;
+
+/// Relative slack on the two square-root arguments (shoulder and elbow), absorbing the
+/// rounding of a pose that sits exactly on a boundary. A pose this close to the boundary is
+/// solved with the merged root; its residual stays at the rounding level.
+const ROOT_SLACK: f64 = 64.0 * f64::EPSILON;
+
+/// All closed-form solutions of `pose` (frame 0 → frame 6 of `geometry`'s DH model).
+///
+/// `theta6_if_singular` is the θ6 used when the wrist is singular (sin θ5 ≈ 0), where only
+/// θ4 + θ6 is determined; pass the seed's θ6, or 0. Residuals are left `NaN` (see
+/// [`crate::UrSolver::solve`] for the checked form). No heap allocation; never NaN in the
+/// output angles. The geometry must satisfy [`UrGeometry::validate`].
+///
+/// ```
+/// use ur_analytic::{solve_dh, UrGeometry, UrSolver};
+/// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+/// let q = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
+/// let sols = solve_dh(&UrGeometry::UR5, &solver.fk(&q), 0.0);
+/// assert_eq!(sols.len(), 8);
+/// assert!(sols.iter().any(|s| s.joints.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-12)));
+/// ```
+#[must_use]
+pub fn solve_dh(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta6_if_singular: f64,
+) -> IkSolutions {
+    let r = pose.rotation();
+    let p = pose.translation();
+    let coefficients = [r.w, r.x, r.y, r.z, p[0], p[1], p[2]];
+    if !coefficients.iter().all(|c| c.is_finite()) || !theta6_if_singular.is_finite() {
+        return IkSolutions::none(Unreachable::NonFinitePose);
+    }
+    let UrGeometry {
+        d1,
+        a2,
+        a3,
+        d4,
+        d5,
+        d6,
+    } = *geometry;
+
+    // Columns x6 (n), y6 (o), z6 (a) of the rotation matrix.
+    let (w, x, y, z) = (r.w, r.x, r.y, r.z);
+    let n = [
+        1.0 - 2.0 * (y * y + z * z),
+        2.0 * (x * y + w * z),
+        2.0 * (x * z - w * y),
+    ];
+    let o = [
+        2.0 * (x * y - w * z),
+        1.0 - 2.0 * (x * x + z * z),
+        2.0 * (y * z + w * x),
+    ];
+    let a = [
+        2.0 * (x * z + w * y),
+        2.0 * (y * z - w * x),
+        1.0 - 2.0 * (x * x + y * y),
+    ];
+
+    // θ1: the wrist centre p05 satisfies s1·x5 − c1·y5 = d4.
+    let p05 = [p[0] - d6 * a[0], p[1] - d6 * a[1], p[2] - d6 * a[2]];
+    let radius2 = p05[0] * p05[0] + p05[1] * p05[1];
+    let disc = radius2 - d4 * d4;
+    if disc < -ROOT_SLACK * (radius2 + d4 * d4) || radius2 == 0.0 {
+        return IkSolutions::none(Unreachable::WristCentreInsideShoulderCylinder {
+            radius: radius2.sqrt(),
+            d4: d4.abs(),
+        });
+    }
+    let shoulder_merged = disc <= ROOT_SLACK * (radius2 + d4 * d4);
+    let root = if shoulder_merged { 0.0 } else { disc.sqrt() };
+
+    let mut out = IkSolutions::new();
+    let mut closest_cos3 = f64::INFINITY;
+    let shoulder_signs: &[Sign] = if shoulder_merged {
+        &[Sign::Positive]
+    } else {
+        &[Sign::Positive, Sign::Negative]
+    };
+    for &shoulder in shoulder_signs {
+        let k = shoulder.as_f64() * root;
+        let (c1, s1) = unit2(p05[0] * k - p05[1] * d4, p05[1] * k + p05[0] * d4);
+        let theta1 = atan2(s1, c1);
+
+        // Rotation of Q1⁻¹ · pose: conj(Rx(π/2)) · conj(Rz(θ1)) · r, with the half angle of θ1
+        // from (c1, s1) by the better-conditioned of the two half-angle identities.
+        let (ch, sh) = if c1 >= 0.0 {
+            unit2(1.0 + c1, s1)
+        } else {
+            unit2(s1, 1.0 - c1)
+        };
+        let r1 = Quaternion::new(ch, 0.0, 0.0, -sh) * r;
+        let h = core::f64::consts::FRAC_1_SQRT_2;
+        let e = Quaternion::new(h, -h, 0.0, 0.0) * r1;
+        // e = Rz(θ234)·Ry(β)·Rz(θ6) with β = −θ5:
+        // (w, z) = cos(β/2)·(cos, sin)(σ), (y, −x) = sin(β/2)·(cos, sin)(δ),
+        // σ = (θ234 + θ6)/2, δ = (θ234 − θ6)/2.
+        let sin_half = (e.x * e.x + e.y * e.y).sqrt();
+        let cos_half = (e.w * e.w + e.z * e.z).sqrt();
+        let beta = 2.0 * atan2(sin_half, cos_half);
+        let wrist_singular = sin_half <= WRIST_SINGULAR || cos_half <= WRIST_SINGULAR;
+        let (theta234, theta6) = if !wrist_singular {
+            let sigma = atan2(e.z, e.w);
+            let delta = atan2(-e.x, e.y);
+            (sigma + delta, sigma - delta)
+        } else if sin_half <= WRIST_SINGULAR {
+            // θ5 ≈ 0: only θ234 + θ6 = 2σ is fixed.
+            (2.0 * atan2(e.z, e.w) - theta6_if_singular, theta6_if_singular)
+        } else {
+            // θ5 ≈ π: only θ234 − θ6 = 2δ is fixed.
+            (2.0 * atan2(-e.x, e.y) + theta6_if_singular, theta6_if_singular)
+        };
+
+        let wrist_signs: &[Sign] = if wrist_singular {
+            &[Sign::Negative]
+        } else {
+            &[Sign::Negative, Sign::Positive]
+        };
+        for &wrist in wrist_signs {
+            // Wrist sign −: (θ5, θ234, θ6) = (−β, α, γ); sign +: (β, α + π, γ + π).
+            let flip = if wrist == Sign::Negative { 0.0 } else { core::f64::consts::PI };
+            let theta5 = wrist.as_f64() * beta;
+            let theta6 = wrap_angle(theta6 + flip);
+            let theta234 = theta234 + flip;
+            let (s6, c6) = sin_cos(theta6);
+            // Joint-5 axis z4 = −s6·x6 − c6·y6; frame-4 origin p04 = p05 − d5·z4.
+            let p04 = [
+                p05[0] + d5 * (s6 * n[0] + c6 * o[0]),
+                p05[1] + d5 * (s6 * n[1] + c6 * o[1]),
+                p05[2] + d5 * (s6 * n[2] + c6 * o[2]),
+            ];
+            // The planar target in frame 1.
+            let px = c1 * p04[0] + s1 * p04[1];
+            let py = p04[2] - d1;
+            let cos3 = (px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
+            closest_cos3 = closest_cos3.min(cos3.abs());
+            let excess = cos3.abs() - 1.0;
+            if excess > ROOT_SLACK {
+                continue;
+            }
+            let elbow_merged = excess >= -ROOT_SLACK;
+            let sin3_abs = if elbow_merged {
+                0.0
+            } else {
+                ((1.0 - cos3) * (1.0 + cos3)).sqrt()
+            };
+            let cos3 = if elbow_merged { cos3.signum() } else { cos3 };
+            let elbow_signs: &[Sign] = if elbow_merged {
+                &[Sign::Positive]
+            } else {
+                &[Sign::Positive, Sign::Negative]
+            };
+            for &elbow in elbow_signs {
+                let sin3 = elbow.as_f64() * sin3_abs;
+                let theta3 = atan2(sin3, cos3);
+                let (ka, kb) = (a2 + a3 * cos3, a3 * sin3);
+                let theta2 = atan2(py * ka - px * kb, px * ka + py * kb);
+                let theta4 = wrap_angle(theta234 - theta2 - theta3);
+                out.push(IkSolution {
+                    joints: [
+                        theta1,
+                        theta2,
+                        theta3,
+                        theta4,
+                        wrap_angle(theta5),
+                        theta6,
+                    ],
+                    branch: Branch {
+                        shoulder,
+                        wrist,
+                        elbow,
+                    },
+                    singularity: Singularity {
+                        wrist: wrist_singular,
+                        shoulder: shoulder_merged,
+                        elbow: elbow_merged,
+                    },
+                    residual: f64::NAN,
+                });
+            }
+        }
+    }
+    if out.is_empty() {
+        out.set_unreachable(Unreachable::ElbowOutOfReach {
+            cos_theta3: closest_cos3,
+        });
+    }
+    out
+}
+
+/// `(a, b) / |(a, b)|`.
+#[inline(always)]
+fn unit2(a: f64, b: f64) -> (f64, f64) {
+    let inv = 1.0 / (a * a + b * b).sqrt();
+    (a * inv, b * inv)
+}

@@ -1,0 +1,143 @@
+//! The six DH lengths of a Universal Robots arm and the nine built-in models.
+
+use crate::UrError;
+
+/// The kinematic lengths of a UR-type arm in UR's standard-DH convention (metres):
+/// `α = (π/2, 0, 0, π/2, −π/2, 0)`, `a = (0, a2, a3, 0, 0, 0)`, `d = (d1, 0, 0, d4, d5, d6)`.
+///
+/// Frame 0 is the URDF link `base`, frame 6 is `tool0`. The values of the built-in models are
+/// UR's published DH tables (the `default_kinematics.yaml` of the official ROS 2 description).
+///
+/// ```
+/// use ur_analytic::UrGeometry;
+/// let ur5 = UrGeometry::UR5;
+/// assert_eq!(ur5.a2, -0.425);
+/// assert_eq!(UrGeometry::by_name("UR5"), Some(ur5));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UrGeometry {
+    /// Height of the shoulder above the base (DH `d1`).
+    pub d1: f64,
+    /// Upper-arm length (DH `a2`, negative on UR arms).
+    pub a2: f64,
+    /// Forearm length (DH `a3`, negative on UR arms).
+    pub a3: f64,
+    /// Shoulder-to-wrist offset along the parallel axes (DH `d4`).
+    pub d4: f64,
+    /// Wrist-1 to wrist-2 offset (DH `d5`).
+    pub d5: f64,
+    /// Wrist-2 to flange offset (DH `d6`).
+    pub d6: f64,
+}
+
+const fn geometry(d1: f64, a2: f64, a3: f64, d4: f64, d5: f64, d6: f64) -> UrGeometry {
+    UrGeometry {
+        d1,
+        a2,
+        a3,
+        d4,
+        d5,
+        d6,
+    }
+}
+
+impl UrGeometry {
+    /// UR3 (CB-series).
+    pub const UR3: Self = geometry(0.1519, -0.24365, -0.21325, 0.11235, 0.08535, 0.0819);
+    /// UR5 (CB-series).
+    pub const UR5: Self = geometry(0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823);
+    /// UR10 (CB-series).
+    pub const UR10: Self = geometry(0.1273, -0.612, -0.5723, 0.163941, 0.1157, 0.0922);
+    /// UR3e.
+    pub const UR3E: Self = geometry(0.15185, -0.24355, -0.2132, 0.13105, 0.08535, 0.0921);
+    /// UR5e.
+    pub const UR5E: Self = geometry(0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996);
+    /// UR10e.
+    pub const UR10E: Self = geometry(0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655);
+    /// UR16e.
+    pub const UR16E: Self = geometry(0.1807, -0.4784, -0.36, 0.17415, 0.11985, 0.11655);
+    /// UR20.
+    pub const UR20: Self = geometry(0.2363, -0.862, -0.7287, 0.201, 0.1593, 0.1543);
+    /// UR30.
+    pub const UR30: Self = geometry(0.2363, -0.637, -0.5037, 0.201, 0.1593, 0.1543);
+
+    /// The nine built-in models by their lower-case names.
+    ///
+    /// ```
+    /// use ur_analytic::UrGeometry;
+    /// assert_eq!(UrGeometry::MODELS.len(), 9);
+    /// assert!(UrGeometry::MODELS.iter().any(|(name, _)| *name == "ur16e"));
+    /// ```
+    pub const MODELS: [(&'static str, Self); 9] = [
+        ("ur3", Self::UR3),
+        ("ur5", Self::UR5),
+        ("ur10", Self::UR10),
+        ("ur3e", Self::UR3E),
+        ("ur5e", Self::UR5E),
+        ("ur10e", Self::UR10E),
+        ("ur16e", Self::UR16E),
+        ("ur20", Self::UR20),
+        ("ur30", Self::UR30),
+    ];
+
+    /// A built-in model by name, case-insensitively (`"ur5"`, `"UR10e"`, …).
+    ///
+    /// ```
+    /// use ur_analytic::UrGeometry;
+    /// assert_eq!(UrGeometry::by_name("ur10e"), Some(UrGeometry::UR10E));
+    /// assert_eq!(UrGeometry::by_name("kuka"), None);
+    /// ```
+    #[must_use]
+    pub fn by_name(name: &str) -> Option<Self> {
+        Self::MODELS
+            .iter()
+            .find(|(n, _)| n.eq_ignore_ascii_case(name))
+            .map(|(_, g)| *g)
+    }
+
+    /// The DH lengths as `[d1, a2, a3, d4, d5, d6]`.
+    ///
+    /// ```
+    /// use ur_analytic::UrGeometry;
+    /// assert_eq!(UrGeometry::UR3.to_array()[0], 0.1519);
+    /// ```
+    #[must_use]
+    pub const fn to_array(self) -> [f64; 6] {
+        [self.d1, self.a2, self.a3, self.d4, self.d5, self.d6]
+    }
+
+    /// Checks that the closed form applies: all lengths finite, and `a2`, `a3` non-zero (the
+    /// planar elbow needs two links).
+    ///
+    /// # Errors
+    /// [`UrError::InvalidGeometry`] naming the offending length.
+    ///
+    /// ```
+    /// use ur_analytic::UrGeometry;
+    /// assert!(UrGeometry::UR5.validate().is_ok());
+    /// let bad = UrGeometry { a3: 0.0, ..UrGeometry::UR5 };
+    /// assert!(bad.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<(), UrError> {
+        let names = ["d1", "a2", "a3", "d4", "d5", "d6"];
+        for (name, value) in names.iter().zip(self.to_array()) {
+            if !value.is_finite() {
+                return Err(UrError::InvalidGeometry {
+                    length: name,
+                    value,
+                    reason: "not finite",
+                });
+            }
+        }
+        for (name, value) in [("a2", self.a2), ("a3", self.a3)] {
+            if value == 0.0 {
+                return Err(UrError::InvalidGeometry {
+                    length: name,
+                    value,
+                    reason: "must be non-zero",
+                });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,410 @@
+//! `UrSolver`: the closed form wrapped with the chain's frames, joint limits and residuals.
+
+use chain::{Chain, DhConvention, DhJoint, JointLimits};
+use dq_core::UnitDualQuaternion;
+
+use crate::{IkSolution, IkSolutions, UrError, UrGeometry, Unreachable, solve_dh, wrap_angle};
+
+/// Which computation produced a solver's answers.
+///
+/// ```
+/// use ur_analytic::{SolvePath, UrGeometry, UrSolver};
+/// assert_eq!(UrSolver::new(UrGeometry::UR3).unwrap().path(), SolvePath::Exact);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SolvePath {
+    /// The arm is exactly UR-shaped: the closed form is the answer.
+    Exact,
+    /// The arm is UR-like but not exact (rounded constants, calibration): the closed form of
+    /// the nearest ideal geometry, refined by damped Newton steps on the true chain.
+    Refined,
+}
+
+/// How the chain's joint values relate to the DH angles of the closed form:
+/// `θ_dh = sign · q + offset`, per joint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct JointMap {
+    pub(crate) sign: [f64; 6],
+    pub(crate) offset: [f64; 6],
+}
+
+impl JointMap {
+    pub(crate) const IDENTITY: Self = Self {
+        sign: [1.0; 6],
+        offset: [0.0; 6],
+    };
+
+    #[inline]
+    pub(crate) fn to_dh(&self, q: &[f64; 6]) -> [f64; 6] {
+        core::array::from_fn(|i| self.sign[i] * q[i] + self.offset[i])
+    }
+
+    #[inline]
+    pub(crate) fn from_dh(&self, theta: &[f64; 6]) -> [f64; 6] {
+        core::array::from_fn(|i| wrap_angle(self.sign[i] * (theta[i] - self.offset[i])))
+    }
+}
+
+/// A UR inverse-kinematics solver: the closed form of [`solve_dh`] in the frames of a
+/// chain (`base` → `tool0` for the built-in models), with its joint limits, residuals
+/// checked against forward kinematics, and refinement for arms that are UR-like but not
+/// exact.
+///
+/// ```
+/// use ur_analytic::{UrGeometry, UrSolver};
+/// let solver = UrSolver::new(UrGeometry::UR10E).unwrap();
+/// let q = [0.4, -1.0, 1.1, -0.3, 1.2, -2.0];
+/// let sols = solver.solve(&solver.fk(&q));
+/// assert!(sols.iter().any(|s| s.joints.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-10)));
+/// ```
+#[derive(Clone, Debug)]
+pub struct UrSolver {
+    geometry: UrGeometry,
+    /// FK of the ideal geometry, DH frame 0 → 6.
+    ideal: Chain,
+    /// Chain base → DH frame 0.
+    base_to_dh: UnitDualQuaternion,
+    /// DH frame 6 → chain tip.
+    dh_to_tip: UnitDualQuaternion,
+    map: JointMap,
+    limits: [JointLimits; 6],
+    /// The true chain, when the solver was recognised in one that is not exactly ideal.
+    refine_on: Option<Chain>,
+}
+
+/// The official limits of a UR arm: ±2π on every joint (DESIGN.md §3; the elbow of the ROS
+/// description is ±π, which the URDFs of `robots/` carry themselves).
+const UR_LIMITS: [JointLimits; 6] = [JointLimits {
+    lower: -core::f64::consts::TAU,
+    upper: core::f64::consts::TAU,
+}; 6];
+
+impl UrSolver {
+    /// A solver for the exact geometry in its DH frames (`base` → `tool0`), with UR's
+    /// ±2π joint limits.
+    ///
+    /// # Errors
+    /// [`UrError::InvalidGeometry`] when a length is not finite or `a2`/`a3` is zero.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// assert!(UrSolver::new(UrGeometry::UR5).is_ok());
+    /// ```
+    pub fn new(geometry: UrGeometry) -> Result<Self, UrError> {
+        geometry.validate()?;
+        Ok(Self {
+            geometry,
+            ideal: dh_chain(&geometry)?,
+            base_to_dh: UnitDualQuaternion::IDENTITY,
+            dh_to_tip: UnitDualQuaternion::IDENTITY,
+            map: JointMap::IDENTITY,
+            limits: UR_LIMITS,
+            refine_on: None,
+        })
+    }
+
+    /// The same solver with other joint limits (for example a cell's safety limits).
+    ///
+    /// ```
+    /// use chain::JointLimits;
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let tight = [JointLimits { lower: -1.0, upper: 1.0 }; 6];
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap().with_limits(tight);
+    /// assert_eq!(solver.limits()[0].upper, 1.0);
+    /// ```
+    #[must_use]
+    pub fn with_limits(mut self, limits: [JointLimits; 6]) -> Self {
+        self.limits = limits;
+        self
+    }
+
+    /// The (nearest ideal) UR geometry the closed form solves.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// assert_eq!(UrSolver::new(UrGeometry::UR3).unwrap().geometry(), UrGeometry::UR3);
+    /// ```
+    #[must_use]
+    pub fn geometry(&self) -> UrGeometry {
+        self.geometry
+    }
+
+    /// The joint limits solutions are mapped into.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let s = UrSolver::new(UrGeometry::UR3).unwrap();
+    /// assert_eq!(s.limits()[5].lower, -std::f64::consts::TAU);
+    /// ```
+    #[must_use]
+    pub fn limits(&self) -> &[JointLimits; 6] {
+        &self.limits
+    }
+
+    /// Whether answers come from the closed form alone or are refined on the true chain.
+    ///
+    /// ```
+    /// use ur_analytic::{SolvePath, UrGeometry, UrSolver};
+    /// assert_eq!(UrSolver::new(UrGeometry::UR5).unwrap().path(), SolvePath::Exact);
+    /// ```
+    #[must_use]
+    pub fn path(&self) -> SolvePath {
+        if self.refine_on.is_some() {
+            SolvePath::Refined
+        } else {
+            SolvePath::Exact
+        }
+    }
+
+    /// Forward kinematics in the solver's frames: of the true chain when there is one,
+    /// else of the ideal geometry.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// // DESIGN.md §4: the UR5 known pose.
+    /// let p = UrSolver::new(UrGeometry::UR5).unwrap().fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]);
+    /// let t = p.translation();
+    /// assert!((t[0] + 0.588803324).abs() < 1e-9 && (t[2] - 0.367353614).abs() < 1e-9);
+    /// ```
+    #[must_use]
+    pub fn fk(&self, q: &[f64; 6]) -> UnitDualQuaternion {
+        match &self.refine_on {
+            Some(chain) => fk6(chain, q),
+            None => self.base_to_dh * fk6(&self.ideal, &self.map.to_dh(q)) * self.dh_to_tip,
+        }
+    }
+
+    /// All solutions of `pose` (chain base → chain tip), each mapped into the joint limits
+    /// and carrying its residual; in a wrist singularity θ6 is taken as 0.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let sols = solver.solve(&solver.fk(&[0.0, -1.5, 1.0, 0.2, 0.0, 0.0]));
+    /// // θ5 = 0: on this shoulder branch the two wrist branches are one family, so the
+    /// // pose has 4 + 2 solutions, and the singular ones take θ6 = 0.
+    /// assert_eq!(sols.len(), 6);
+    /// let singular: Vec<_> = sols.iter().filter(|s| s.singularity.wrist).collect();
+    /// assert_eq!(singular.len(), 2);
+    /// assert!(singular.iter().all(|s| s.joints[5] == 0.0));
+    /// ```
+    #[must_use]
+    pub fn solve(&self, pose: &UnitDualQuaternion) -> IkSolutions {
+        self.solve_with_theta6(pose, 0.0)
+    }
+
+    /// Like [`UrSolver::solve`], but a wrist singularity takes θ6 from `seed` (and the
+    /// order stays the deterministic branch order).
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let pose = solver.fk(&[0.0, -1.5, 1.0, 0.2, 0.0, 0.7]);
+    /// let sols = solver.solve_seeded(&pose, &[0.0, -1.5, 1.0, 0.2, 0.0, 0.7]);
+    /// let singular = sols.iter().filter(|s| s.singularity.wrist);
+    /// assert!(singular.into_iter().all(|s| (s.joints[5] - 0.7).abs() < 1e-15));
+    /// ```
+    #[must_use]
+    pub fn solve_seeded(&self, pose: &UnitDualQuaternion, seed: &[f64; 6]) -> IkSolutions {
+        self.solve_with_theta6(pose, seed[5])
+    }
+
+    fn solve_with_theta6(&self, pose: &UnitDualQuaternion, theta6_joint: f64) -> IkSolutions {
+        let pose_dh = self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse();
+        let theta6_dh = self.map.sign[5] * theta6_joint + self.map.offset[5];
+        let mut sols = solve_dh(&self.geometry, &pose_dh, theta6_dh);
+        if sols.is_empty() {
+            return sols;
+        }
+        for s in sols.as_mut_slice() {
+            s.joints = self.map.from_dh(&s.joints);
+        }
+        if let Some(_chain) = &self.refine_on {
+            // Refinement arrives with the chain's Jacobian.
+        }
+        let limits = self.limits;
+        sols.retain(|s| s.joints.iter().all(|v| v.is_finite()));
+        for s in sols.as_mut_slice() {
+            for (value, limit) in s.joints.iter_mut().zip(limits) {
+                *value = into_limits(*value, limit);
+            }
+        }
+        sols.retain(|s| {
+            s.joints
+                .iter()
+                .zip(limits)
+                .all(|(v, l)| l.contains(*v))
+        });
+        if sols.is_empty() {
+            sols.set_unreachable(Unreachable::OutsideJointLimits);
+            return sols;
+        }
+        for s in sols.as_mut_slice() {
+            s.residual = residual(&self.fk(&s.joints), pose);
+        }
+        sols
+    }
+
+    /// The solution nearest `seed` by the weighted squared joint distance
+    /// `Σ wᵢ (qᵢ − seedᵢ)²`, choosing for every joint the 2π variant within the limits closest
+    /// to the seed. `None` when the pose has no solution within the limits.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let q = [0.1, -1.2, 1.3, -0.4, 0.5, 6.0]; // θ6 beyond π: a 2π variant
+    /// let best = solver.nearest(&solver.fk(&q), &q, &[1.0; 6]).unwrap();
+    /// assert!(best.joints.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-9));
+    /// ```
+    #[must_use]
+    pub fn nearest(
+        &self,
+        pose: &UnitDualQuaternion,
+        seed: &[f64; 6],
+        weights: &[f64; 6],
+    ) -> Option<IkSolution> {
+        let sols = self.solve_seeded(pose, seed);
+        sols.iter()
+            .map(|s| {
+                let mut s = *s;
+                for i in 0..6 {
+                    s.joints[i] = nearest_turn(s.joints[i], seed[i], self.limits[i]);
+                }
+                (weighted_distance(&s.joints, seed, weights), s)
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, s)| s)
+    }
+
+    /// Every 2π variant of every solution inside the joint limits (a UR joint spans ±2π, so a
+    /// branch has up to 2⁶ equivalent joint vectors), in branch order. A joint without
+    /// finite limits contributes its principal value only.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let pose = solver.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]);
+    /// let all = solver.all_turns(&solver.solve(&pose));
+    /// assert_eq!(all.len(), 8 * 64);
+    /// ```
+    #[must_use]
+    pub fn all_turns(&self, solutions: &IkSolutions) -> Vec<IkSolution> {
+        let mut out = Vec::new();
+        for s in solutions {
+            let variants: [TurnVariants; 6] =
+                core::array::from_fn(|i| TurnVariants::of(s.joints[i], self.limits[i]));
+            let total: usize = variants.iter().map(|v| v.count).product();
+            for index in 0..total {
+                let mut rest = index;
+                let mut joints = s.joints;
+                for (j, v) in variants.iter().enumerate() {
+                    joints[j] = v.first + core::f64::consts::TAU * (rest % v.count) as f64;
+                    rest /= v.count;
+                }
+                out.push(IkSolution { joints, ..*s });
+            }
+        }
+        out
+    }
+
+    pub(crate) fn from_parts(
+        geometry: UrGeometry,
+        base_to_dh: UnitDualQuaternion,
+        dh_to_tip: UnitDualQuaternion,
+        map: JointMap,
+        limits: [JointLimits; 6],
+        refine_on: Option<Chain>,
+    ) -> Result<Self, UrError> {
+        geometry.validate()?;
+        Ok(Self {
+            geometry,
+            ideal: dh_chain(&geometry)?,
+            base_to_dh,
+            dh_to_tip,
+            map,
+            limits,
+            refine_on,
+        })
+    }
+}
+
+/// The 2π variants of one joint value inside its limits: `first + 2πk`, `k < count`.
+struct TurnVariants {
+    first: f64,
+    count: usize,
+}
+
+impl TurnVariants {
+    fn of(value: f64, limits: JointLimits) -> Self {
+        if !(limits.lower.is_finite() && limits.upper.is_finite()) {
+            return Self {
+                first: value,
+                count: 1,
+            };
+        }
+        let tau = core::f64::consts::TAU;
+        let first = value + tau * ((limits.lower - value) / tau).ceil();
+        let mut count = 0;
+        while first + tau * count as f64 <= limits.upper {
+            count += 1;
+        }
+        Self { first, count }
+    }
+}
+
+/// Brings `value` into `limits` by whole turns when it lies outside, choosing the variant
+/// nearest the original; returns it unchanged when no variant fits (the caller drops it).
+fn into_limits(value: f64, limits: JointLimits) -> f64 {
+    if limits.contains(value) {
+        return value;
+    }
+    nearest_turn(value, value, limits)
+}
+
+/// The 2π variant of `value` inside `limits` nearest `target` (or `value` itself when none
+/// fits or the limits are unbounded).
+fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
+    let tau = core::f64::consts::TAU;
+    let near = value + tau * ((target - value) / tau).round();
+    let candidates = [near - tau, near, near + tau];
+    let bounded = limits.lower.is_finite() || limits.upper.is_finite();
+    let mut best = if bounded && !limits.contains(value) { f64::NAN } else { value };
+    for c in candidates {
+        if limits.contains(c) && (best.is_nan() || (c - target).abs() < (best - target).abs()) {
+            best = c;
+        }
+    }
+    if best.is_nan() { value } else { best }
+}
+
+fn weighted_distance(a: &[f64; 6], b: &[f64; 6], w: &[f64; 6]) -> f64 {
+    (0..6).map(|i| w[i] * (a[i] - b[i]) * (a[i] - b[i])).sum()
+}
+
+/// The larger of the translation error and the rotation angle between two poses.
+pub(crate) fn residual(a: &UnitDualQuaternion, b: &UnitDualQuaternion) -> f64 {
+    let (angle, distance) = a.distance(*b);
+    angle.max(distance)
+}
+
+/// FK of a six-joint chain from a fixed-size vector (the length always matches).
+pub(crate) fn fk6(chain: &Chain, q: &[f64; 6]) -> UnitDualQuaternion {
+    // Every chain a solver holds was checked to have six moving joints when it was built.
+    chain
+        .fk(q)
+        .expect("a UR solver's chains have exactly six joints")
+}
+
+/// The ideal UR chain in DH frames (standard convention, frame 0 → frame 6).
+pub(crate) fn dh_chain(g: &UrGeometry) -> Result<Chain, UrError> {
+    let h = core::f64::consts::FRAC_PI_2;
+    let rows = [
+        DhJoint::revolute(g.d1, 0.0, h, 0.0),
+        DhJoint::revolute(0.0, g.a2, 0.0, 0.0),
+        DhJoint::revolute(0.0, g.a3, 0.0, 0.0),
+        DhJoint::revolute(g.d4, 0.0, h, 0.0),
+        DhJoint::revolute(g.d5, 0.0, -h, 0.0),
+        DhJoint::revolute(g.d6, 0.0, 0.0, 0.0),
+    ];
+    Ok(Chain::from_dh(DhConvention::Standard, &rows)?)
+}

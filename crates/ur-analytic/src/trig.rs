@@ -1,0 +1,119 @@
+//! A fast, accurate two-argument arctangent.
+//!
+//! The closed-form solver turns about twenty (sine, cosine) pairs into angles per pose;
+//! with the out-of-line libm `atan2` that alone would cost more than the rest of the solve.
+//! No well-kept crate offers an inlinable f64 `atan2` of full precision, so this is written
+//! here: reduction of `min/max` to three intervals and the minimax polynomial of fdlibm's
+//! `atan` (coefficients published with fdlibm by Sun Microsystems, freely usable). The result
+//! agrees with the correctly rounded value to about two units in the last place.
+
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+/// atan(0.5), split into a head and a tail for an exact sum.
+const ATAN_HALF_HI: f64 = 4.636_476_090_008_060_935_15e-1;
+const ATAN_HALF_LO: f64 = 2.269_877_745_296_168_709_24e-17;
+/// Tail of π/4 beyond the f64 `FRAC_PI_4`.
+const PI_4_LO: f64 = 3.061_616_997_868_383_017_93e-17;
+
+const AT: [f64; 11] = [
+    3.333_333_333_333_293_180_27e-1,
+    -1.999_999_999_987_648_324_76e-1,
+    1.428_571_427_250_346_637_11e-1,
+    -1.111_111_040_546_235_578_80e-1,
+    9.090_887_133_436_506_561_96e-2,
+    -7.691_876_205_044_829_994_95e-2,
+    6.661_073_137_387_531_206_69e-2,
+    -5.833_570_133_790_573_486_45e-2,
+    4.976_877_994_615_932_360_17e-2,
+    -3.653_157_274_421_691_552_70e-2,
+    1.628_582_011_536_578_236_23e-2,
+];
+
+/// `atan(t) - t` for |t| ≤ 7/16, split into even/odd halves for shorter dependency chains.
+#[inline(always)]
+fn atan_poly_tail(t: f64) -> f64 {
+    let z = t * t;
+    let w = z * z;
+    let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
+    let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
+    -t * (s1 + s2)
+}
+
+/// `atan(t)` for `0 ≤ t ≤ 1`.
+#[inline(always)]
+fn atan_unit(t: f64) -> f64 {
+    if t < 0.4375 {
+        t + atan_poly_tail(t)
+    } else if t < 0.6875 {
+        let u = (2.0 * t - 1.0) / (2.0 + t);
+        ATAN_HALF_HI + ((atan_poly_tail(u) + ATAN_HALF_LO) + u)
+    } else {
+        let u = (t - 1.0) / (t + 1.0);
+        FRAC_PI_4 + ((atan_poly_tail(u) + PI_4_LO) + u)
+    }
+}
+
+/// `atan2(y, x)`: the angle of the point `(x, y)` in (−π, π], like [`f64::atan2`] to about
+/// two units in the last place, and inlinable. `atan2(0, 0)` is 0; non-finite input falls back
+/// to the standard library.
+#[inline]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    if !(ax.max(ay) < f64::INFINITY) {
+        return y.atan2(x);
+    }
+    if ay == 0.0 && ax == 0.0 {
+        return if x.is_sign_negative() { PI.copysign(y) } else { y };
+    }
+    let swap = ay > ax;
+    let t = if swap { ax / ay } else { ay / ax };
+    let mut a = atan_unit(t);
+    if swap {
+        a = FRAC_PI_2 - a;
+    }
+    if x < 0.0 {
+        a = PI - a;
+    }
+    a.copysign(y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::atan2;
+
+    #[test]
+    fn agrees_with_std_on_a_dense_circle_and_rays() {
+        let mut worst: f64 = 0.0;
+        let n = 100_000;
+        for i in 0..n {
+            let phi = -3.2 + 6.4 * f64::from(i) / f64::from(n);
+            for r in [1e-300, 1e-8, 0.3, 1.0, 7.0, 1e200] {
+                let (y, x) = (r * phi.sin(), r * phi.cos());
+                let (got, want) = (atan2(y, x), y.atan2(x));
+                let ulp = (got - want).abs() / (want.abs().max(1e-300) * f64::EPSILON);
+                worst = worst.max(ulp.min((got - want).abs() / f64::EPSILON));
+            }
+        }
+        assert!(worst <= 2.0, "worst error {worst} ulp");
+    }
+
+    #[test]
+    fn small_ratios_keep_relative_precision() {
+        for y in [1e-20, 3e-12, 1e-9] {
+            let (got, want) = (atan2(y, 1.0), y.atan2(1.0));
+            assert!((got - want).abs() <= 2.0 * f64::EPSILON * want);
+        }
+    }
+
+    #[test]
+    fn axes_zeros_and_non_finite() {
+        use core::f64::consts::{FRAC_PI_2, PI};
+        assert_eq!(atan2(0.0, 1.0), 0.0);
+        assert_eq!(atan2(1.0, 0.0), FRAC_PI_2);
+        assert_eq!(atan2(-1.0, 0.0), -FRAC_PI_2);
+        assert_eq!(atan2(0.0, -1.0), PI);
+        assert_eq!(atan2(0.0, 0.0), 0.0);
+        assert!(atan2(f64::NAN, 1.0).is_nan());
+        assert_eq!(atan2(1.0, f64::INFINITY), 0.0);
+    }
+}
