@@ -30,10 +30,13 @@
 mod dh;
 mod error;
 mod fk;
+mod jacobian;
 mod model;
+mod numeric_ik;
 mod steps;
 mod urdf;
 
 pub use dh::{DhConvention, DhJoint};
 pub use error::ChainError;
 pub use model::{Chain, Joint, JointKind, JointLimits, Link};
+pub use numeric_ik::{NUMERIC_IK_MAX_DOF, NumericIk, NumericIkReport, SplitMix64};

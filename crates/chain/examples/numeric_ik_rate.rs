@@ -1,0 +1,75 @@
+//! Solve rate and time of the generic numerical IK ([`chain::NumericIk`]) on the UR5.
+//!
+//! Targets are `fk(q)` for 10,000 joint vectors drawn uniformly from `[−π, π]⁶`
+//! ([`chain::SplitMix64`], seed 1); every solve starts from the zero vector with the
+//! default settings (tolerance 1e-10 m / 1e-10 rad, restart seed 0), and every answer the
+//! solver calls converged is re-checked with a fresh FK. Run in release:
+//!
+//! ```text
+//! cargo run --release -p chain --example numeric_ik_rate [COUNT]
+//! ```
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::time::Instant;
+
+use chain::{Chain, DhConvention, DhJoint, NumericIk, SplitMix64};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let count: usize = match std::env::args().nth(1) {
+        Some(arg) => arg.parse()?,
+        None => 10_000,
+    };
+    let ur5 = Chain::from_dh(
+        DhConvention::Standard,
+        &[
+            DhJoint::revolute(0.089159, 0.0, FRAC_PI_2, 0.0),
+            DhJoint::revolute(0.0, -0.425, 0.0, 0.0),
+            DhJoint::revolute(0.0, -0.39225, 0.0, 0.0),
+            DhJoint::revolute(0.10915, 0.0, FRAC_PI_2, 0.0),
+            DhJoint::revolute(0.09465, 0.0, -FRAC_PI_2, 0.0),
+            DhJoint::revolute(0.0823, 0.0, 0.0, 0.0),
+        ],
+    )?;
+    let mut rng = SplitMix64::new(1);
+    let targets = (0..count)
+        .map(|_| {
+            let q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-PI, PI));
+            ur5.fk(&q)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let ik = NumericIk::default();
+    let mut out = [0.0; 6];
+    let (mut solved, mut iterations, mut restarts, mut max_restarts) = (0usize, 0usize, 0usize, 0);
+    let mut slowest = 0.0f64;
+    let start = Instant::now();
+    for target in &targets {
+        let one = Instant::now();
+        let report = ik.solve(&ur5, target, &[0.0; 6], &mut out)?;
+        slowest = slowest.max(one.elapsed().as_secs_f64());
+        if report.converged {
+            let (angle, distance) = ur5.fk(&out)?.distance(*target);
+            if angle > ik.tolerance_rotation || distance > ik.tolerance_position {
+                return Err(format!(
+                    "converged answer misses the target: {angle} rad, {distance} m"
+                )
+                .into());
+            }
+            solved += 1;
+        }
+        iterations += report.iterations;
+        restarts += report.restarts;
+        max_restarts = max_restarts.max(report.restarts);
+    }
+    let elapsed = start.elapsed().as_secs_f64();
+    let n = count as f64;
+    println!(
+        "UR5 numeric IK: {solved}/{count} solved ({:.3} %), mean {:.2} µs/solve, slowest {:.1} µs, \
+         mean {:.1} iterations, mean {:.3} restarts (max {max_restarts})",
+        100.0 * solved as f64 / n,
+        1e6 * elapsed / n,
+        1e6 * slowest,
+        iterations as f64 / n,
+        restarts as f64 / n,
+    );
+    Ok(())
+}
