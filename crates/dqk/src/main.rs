@@ -1,5 +1,11 @@
-//! The `dqk` command-line tool. (Filled by the CLI issues.)
+//! The `dqk` binary: all logic lives in the `dqk` library; see `dqk --help`.
 
-fn main() {
-    println!("dqk: subcommands arrive with the chain and ur-analytic crates");
+fn main() -> std::process::ExitCode {
+    let code = dqk::run(
+        std::env::args_os(),
+        &mut std::io::stdin().lock(),
+        &mut std::io::stdout().lock(),
+        &mut std::io::stderr().lock(),
+    );
+    std::process::ExitCode::from(code)
 }

@@ -1,0 +1,337 @@
+//! `dqk ik`: inverse kinematics, one-shot or per JSON line.
+
+use std::io::Write;
+
+use chain::Chain;
+use dq_core::UnitDualQuaternion;
+use ur_analytic::{IkSolution, IkSolutions, Sign, SolvePath, Unreachable, UrSolver};
+
+use crate::fk::{write_columns, write_titles};
+use crate::jsonl::LineTask;
+use crate::pose::{
+    QuaternionPoseLine, UrPoseLine, pose_from_quaternion, pose_from_rotation_vector,
+};
+
+/// What an `ik` run asks for besides the pose.
+///
+/// ```
+/// let o = dqk::ik::IkOptions::default();
+/// assert!(o.seed.is_none() && !o.nearest && !o.all_turns && !o.ur_input);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct IkOptions {
+    /// `--seed`: sort the solutions by joint distance to it, and take θ6 from it at wrist
+    /// singularities.
+    pub seed: Option<[f64; 6]>,
+    /// `--nearest`: answer only the solution nearest the seed (zeros without a seed), each
+    /// joint at its 2π variant within the limits nearest the seed.
+    pub nearest: bool,
+    /// `--all-turns`: every 2π variant of every solution within the joint limits.
+    pub all_turns: bool,
+    /// `--ur`: input lines carry `"pose_ur":[x,y,z,rx,ry,rz]` instead of
+    /// `"translation"` and `"rotation"`.
+    pub ur_input: bool,
+}
+
+/// The inverse-kinematics task: the solver built once for the chain, the options, and the
+/// last answer.
+///
+/// ```
+/// use dqk::ik::{IkOptions, IkTask};
+/// let chain = dqk::robot::load("ur5", None, None).unwrap();
+/// let pose = chain.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap();
+/// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap();
+/// task.solve(&pose);
+/// assert_eq!(task.solutions().len(), 8);
+/// ```
+#[derive(Clone, Debug)]
+pub struct IkTask {
+    solver: UrSolver,
+    options: IkOptions,
+    /// The answer when it is at most eight solutions (no heap).
+    closed: IkSolutions,
+    /// The answer with `--all-turns`.
+    turns: Vec<IkSolution>,
+    reason: Option<Unreachable>,
+}
+
+impl IkTask {
+    /// Builds the solver for `chain`: the UR closed form when the chain is a UR-type arm.
+    ///
+    /// # Errors
+    /// A message saying why no closed form applies (the recognition's reason), when the
+    /// chain is not a UR-type arm; no generic numerical solver is available yet.
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// let wrist = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
+    /// let err = IkTask::new(&wrist, IkOptions::default()).unwrap_err();
+    /// assert!(err.contains("has 4 moving joints"));
+    /// ```
+    pub fn new(chain: &Chain, options: IkOptions) -> Result<Self, String> {
+        let solver = UrSolver::from_chain(chain).map_err(|e| {
+            format!(
+                "no closed-form IK applies to {} -> {}: {e} (and no numerical solver is available)",
+                chain.base_link(),
+                chain.tip_link()
+            )
+        })?;
+        Ok(Self {
+            solver,
+            options,
+            closed: IkSolutions::new(),
+            turns: Vec::new(),
+            reason: None,
+        })
+    }
+
+    /// Which solver answers: `"closed-form"` (exact UR geometry) or `"closed-form+refined"`
+    /// (UR-like arm whose constants differ from the ideal geometry).
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// let task = IkTask::new(&chain, IkOptions::default()).unwrap();
+    /// assert!(task.solver_name().starts_with("closed-form"));
+    /// ```
+    #[must_use]
+    pub fn solver_name(&self) -> &'static str {
+        match self.solver.path() {
+            SolvePath::Exact => "closed-form",
+            SolvePath::Refined => "closed-form+refined",
+        }
+    }
+
+    /// Solves `pose` (chain base → chain tip) under the task's options; read the answer
+    /// with [`IkTask::solutions`] and [`IkTask::reason`].
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// use dq_core::{Quaternion, UnitDualQuaternion};
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap();
+    /// task.solve(&UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [9.0, 0.0, 0.0]));
+    /// assert!(task.solutions().is_empty() && task.reason().is_some());
+    /// ```
+    pub fn solve(&mut self, pose: &UnitDualQuaternion) {
+        let options = self.options;
+        let seed = options.seed.unwrap_or([0.0; 6]);
+        self.turns.clear();
+        if options.nearest {
+            self.closed = match self.solver.nearest(pose, &seed, &[1.0; 6]) {
+                Some(best) => {
+                    let mut one = IkSolutions::new();
+                    one.push(best);
+                    one
+                }
+                // No solution: solve again only to learn why.
+                None => self.solver.solve_seeded(pose, &seed),
+            };
+        } else {
+            self.closed = match options.seed {
+                Some(seed) => self.solver.solve_seeded(pose, &seed),
+                None => self.solver.solve(pose),
+            };
+            if options.all_turns {
+                self.turns = self.solver.all_turns(&self.closed);
+            }
+            if let Some(seed) = options.seed {
+                let by_distance = |a: &IkSolution, b: &IkSolution| {
+                    distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
+                };
+                if options.all_turns {
+                    self.turns.sort_by(by_distance);
+                } else {
+                    self.closed.as_mut_slice().sort_by(by_distance);
+                }
+            }
+        }
+        self.reason = self.closed.unreachable();
+    }
+
+    /// The solutions of the last [`IkTask::solve`].
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// let task = IkTask::new(&chain, IkOptions::default()).unwrap();
+    /// assert!(task.solutions().is_empty());
+    /// ```
+    #[must_use]
+    pub fn solutions(&self) -> &[IkSolution] {
+        if self.options.all_turns && !self.options.nearest {
+            &self.turns
+        } else {
+            self.closed.as_slice()
+        }
+    }
+
+    /// Why the last pose has no solution, when it has none.
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap();
+    /// task.solve(&chain.fk(&[0.3; 6]).unwrap());
+    /// assert!(task.reason().is_none());
+    /// ```
+    #[must_use]
+    pub fn reason(&self) -> Option<Unreachable> {
+        self.reason
+    }
+}
+
+/// Squared joint distance.
+#[inline]
+fn distance2(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+}
+
+fn sign_str(s: Sign) -> &'static str {
+    match s {
+        Sign::Positive => "+",
+        Sign::Negative => "-",
+    }
+}
+
+#[derive(serde::Serialize)]
+struct BranchJson {
+    shoulder: &'static str,
+    wrist: &'static str,
+    elbow: &'static str,
+}
+
+#[derive(serde::Serialize)]
+struct SingularJson {
+    wrist: bool,
+    shoulder: bool,
+    elbow: bool,
+}
+
+#[derive(serde::Serialize)]
+struct SolutionJson<'a> {
+    joints: &'a [f64; 6],
+    branch: BranchJson,
+    residual: f64,
+    singular: SingularJson,
+}
+
+impl<'a> From<&'a IkSolution> for SolutionJson<'a> {
+    fn from(s: &'a IkSolution) -> Self {
+        Self {
+            joints: &s.joints,
+            branch: BranchJson {
+                shoulder: sign_str(s.branch.shoulder),
+                wrist: sign_str(s.branch.wrist),
+                elbow: sign_str(s.branch.elbow),
+            },
+            residual: s.residual,
+            singular: SingularJson {
+                wrist: s.singularity.wrist,
+                shoulder: s.singularity.shoulder,
+                elbow: s.singularity.elbow,
+            },
+        }
+    }
+}
+
+/// Serialises a slice of solutions as a JSON array without collecting it.
+struct SolutionsJson<'a>(&'a [IkSolution]);
+
+impl serde::Serialize for SolutionsJson<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.0.iter().map(SolutionJson::from))
+    }
+}
+
+/// Serialises through `Display`.
+struct DisplayJson<T>(T);
+
+impl<T: core::fmt::Display> serde::Serialize for DisplayJson<T> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(&self.0)
+    }
+}
+
+#[derive(serde::Serialize)]
+struct IkJson<'a> {
+    solutions: SolutionsJson<'a>,
+    solver: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reason: Option<DisplayJson<Unreachable>>,
+}
+
+impl LineTask for IkTask {
+    fn answer_line(&mut self, line: &str) -> Result<(), String> {
+        let pose = if self.options.ur_input {
+            let parsed: UrPoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
+            let [x, y, z, rx, ry, rz] = parsed.pose_ur;
+            pose_from_rotation_vector([x, y, z], [rx, ry, rz])?
+        } else {
+            let parsed: QuaternionPoseLine =
+                serde_json::from_str(line).map_err(|e| e.to_string())?;
+            pose_from_quaternion(parsed.translation, parsed.rotation)?
+        };
+        self.solve(&pose);
+        Ok(())
+    }
+
+    fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
+        let answer = IkJson {
+            solutions: SolutionsJson(self.solutions()),
+            solver: self.solver_name(),
+            reason: self.reason.map(DisplayJson),
+        };
+        serde_json::to_writer(out, &answer)?;
+        Ok(())
+    }
+
+    fn write_text_header(&self, out: &mut Vec<u8>, with_line: bool) -> std::io::Result<()> {
+        writeln!(out, "# ik, solver {} (radians)", self.solver_name())?;
+        if with_line {
+            write!(out, "{:>8}", "line")?;
+        }
+        write!(out, "{:>6} {:>3} {:>3} {:>3}", "sol", "sh", "wr", "el")?;
+        write_titles(out, &["q1", "q2", "q3", "q4", "q5", "q6"])?;
+        writeln!(out, " {:>9}  singular", "residual")
+    }
+
+    fn write_text(&self, out: &mut Vec<u8>, line: Option<usize>) -> std::io::Result<()> {
+        let solutions = self.solutions();
+        if solutions.is_empty() {
+            if let Some(n) = line {
+                write!(out, "{n:>8}")?;
+            }
+            let reason = self.reason.map_or_else(String::new, |r| r.to_string());
+            return writeln!(out, "{:>6} no solution: {reason}", "-");
+        }
+        for (i, s) in solutions.iter().enumerate() {
+            if let Some(n) = line {
+                write!(out, "{n:>8}")?;
+            }
+            let b = s.branch;
+            write!(
+                out,
+                "{:>6} {:>3} {:>3} {:>3}",
+                i + 1,
+                sign_str(b.shoulder),
+                sign_str(b.wrist),
+                sign_str(b.elbow)
+            )?;
+            write_columns(out, &s.joints)?;
+            write!(out, " {:>9.1e} ", s.residual)?;
+            let flags = [
+                (s.singularity.shoulder, " shoulder"),
+                (s.singularity.elbow, " elbow"),
+                (s.singularity.wrist, " wrist"),
+            ];
+            for (set, name) in flags {
+                if set {
+                    out.extend_from_slice(name.as_bytes());
+                }
+            }
+            writeln!(out)?;
+        }
+        Ok(())
+    }
+}
