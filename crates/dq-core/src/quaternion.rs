@@ -470,8 +470,19 @@ pub(crate) fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// The Euclidean norm of a 3-vector.
+/// The Euclidean norm of a 3-vector, accurate also when the squares would underflow or
+/// overflow (tiny rotation angles, far-away points): then the vector is scaled by its largest
+/// coefficient first. The common case is one dot product and a square root.
 #[inline(always)]
 pub(crate) fn norm3(a: [f64; 3]) -> f64 {
-    dot3(a, a).sqrt()
+    let n2 = dot3(a, a);
+    if n2 > 1e-280 && n2 < 1e280 {
+        return n2.sqrt();
+    }
+    let m = a[0].abs().max(a[1].abs()).max(a[2].abs());
+    if m == 0.0 || !m.is_finite() {
+        return if m.is_nan() { f64::NAN } else { m };
+    }
+    let u = [a[0] / m, a[1] / m, a[2] / m];
+    m * dot3(u, u).sqrt()
 }

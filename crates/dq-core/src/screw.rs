@@ -92,6 +92,7 @@ impl UnitDualQuaternion {
     /// let back = UnitDualQuaternion::from_screw(s);
     /// assert!(back.approx_eq(t, 1e-15));
     /// ```
+    #[inline]
     #[must_use]
     pub fn screw(self) -> Screw {
         let (r, t) = (self.real(), self.translation());
@@ -114,10 +115,15 @@ impl UnitDualQuaternion {
         }
         let l = [v[0] / s, v[1] / s, v[2] / s];
         let d = dot3(t, l);
-        // m = ½ (t × l + cot(θ/2) (t − d l)), with cot(θ/2) = w / s.
+        // m = ½ (t × l + cot(θ/2) t⊥), with cot(θ/2) = w / s and t⊥ = t − d l. For small
+        // angles cot(θ/2) is huge, so t⊥ is projected twice ("twice is enough") to keep the
+        // rounding of its along-axis part at the size of t⊥, not of t: then m ⊥ l to rounding.
         let cot = r.w / s;
+        let once: [f64; 3] = core::array::from_fn(|i| t[i] - d * l[i]);
+        let residual = dot3(once, l);
+        let across: [f64; 3] = core::array::from_fn(|i| once[i] - residual * l[i]);
         let txl = cross(t, l);
-        let moment = core::array::from_fn(|i| 0.5 * (txl[i] + cot * (t[i] - d * l[i])));
+        let moment = core::array::from_fn(|i| 0.5 * (txl[i] + cot * across[i]));
         Screw {
             axis: l,
             angle: 2.0 * s.atan2(r.w),
@@ -173,6 +179,7 @@ impl UnitDualQuaternion {
     /// let t = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_y(2.0), [1.0, 2.0, 3.0]);
     /// assert!(UnitDualQuaternion::exp(t.log()).approx_eq(t, 1e-15));
     /// ```
+    #[inline]
     #[must_use]
     pub fn log(self) -> DualQuaternion {
         let (r, t) = (self.real(), self.translation());
@@ -224,6 +231,7 @@ impl UnitDualQuaternion {
     /// let xi = DualQuaternion::new(Quaternion::ZERO, Quaternion::pure([0.5, 0.0, 1.0]));
     /// assert_eq!(UnitDualQuaternion::exp(xi).translation(), [1.0, 0.0, 2.0]);
     /// ```
+    #[inline]
     #[must_use]
     pub fn exp(xi: DualQuaternion) -> Self {
         let (a, b) = (xi.real.vector(), xi.dual.vector());

@@ -20,7 +20,10 @@ proptest! {
         let m: na::Matrix4<f64> = a.into();
         prop_assert!(pose_diff(UnitDualQuaternion::try_from(m).unwrap(), a) < 4e-15);
         let uq = na::UnitQuaternion::try_from(a.rotation()).unwrap();
-        prop_assert!(rotation_diff(Quaternion::from(uq), a.rotation()) < 4e-16);
+        let e = rotation_diff(Quaternion::from(uq), a.rotation());
+        // The checked conversion divides by the norm (itself ~2 ulp from 1): a few ulp of
+        // the largest coefficient, bound 8e-16 (seen 4.4e-16 over 100 000 cases).
+        prop_assert!(e < 8e-16, "error {e:e}");
 
         let ours = a.transform_point(p);
         let theirs = iso * na::Point3::new(p[0], p[1], p[2]);

@@ -3,8 +3,9 @@
 //! Tolerances: inputs are unit quaternions and translations of at most 2 m per coordinate
 //! (|t| ≤ 3.5), so dual parts are at most 1.75 in size. One quaternion product of such
 //! numbers rounds each coefficient by at most ~4 ulp of the largest term, i.e. ~1e-15 for the
-//! dual parts; each bound below is that per-operation figure times the number of operations,
-//! with a small margin, and is stated per test.
+//! dual parts. Each bound below is stated per test; they were set from that rounding analysis
+//! and checked against the largest errors seen over 20 000 random cases, which were 2–4×
+//! smaller than the bounds (so the bounds are tight, not loose enough to hide a mistake).
 
 mod common;
 
@@ -15,23 +16,23 @@ use proptest::prelude::*;
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
 
-    /// (ab)c = a(bc). Four products of operands ≤ 1.75 in size: bound 1e-14.
+    /// (ab)c = a(bc). Four products of operands ≤ 1.75 in size: bound 4e-15 (seen 1.3e-15).
     #[test]
     fn composition_is_associative(a in pose(), b in pose(), c in pose()) {
         let e = pose_diff((a * b) * c, a * (b * c));
-        prop_assert!(e < 1e-14, "error {e:e}");
+        prop_assert!(e < 4e-15, "error {e:e}");
     }
 
-    /// t t⁻¹ = t⁻¹ t = 1. Two products: bound 5e-15.
+    /// t t⁻¹ = t⁻¹ t = 1. One product each: bound 2e-15 (seen 6.7e-16).
     #[test]
     fn inverse_gives_identity(t in pose()) {
         let e = pose_diff(t * t.inverse(), UnitDualQuaternion::IDENTITY)
             .max(pose_diff(t.inverse() * t, UnitDualQuaternion::IDENTITY));
-        prop_assert!(e < 5e-15, "error {e:e}");
+        prop_assert!(e < 2e-15, "error {e:e}");
     }
 
     /// The point map of the dual quaternion equals that of its homogeneous matrix. Points
-    /// and translations ≤ 2 per coordinate, results ≤ ~7: a few ulp of 7 is ~4e-15; bound 1e-14.
+    /// and translations ≤ 2 per coordinate, results ≤ ~7 (ulp 8.9e-16): bound 5e-15 (seen 1.8e-15).
     #[test]
     fn transform_point_agrees_with_homogeneous_matrix(t in pose(), p in translation()) {
         let m = t.to_homogeneous();
@@ -39,13 +40,13 @@ proptest! {
             m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3]
         });
         let e = max_diff3(mp, t.transform_point(p));
-        prop_assert!(e < 1e-14, "error {e:e}");
+        prop_assert!(e < 5e-15, "error {e:e}");
         // And the 4th row leaves the homogeneous coordinate at 1.
         prop_assert_eq!(m[3], [0.0, 0.0, 0.0, 1.0]);
     }
 
     /// matrix → DQ → matrix, and DQ → matrix → DQ, for general rotations. The matrix entries
-    /// are ≤ 1 (rotation) and ≤ 2 (translation): bound 4e-15 on entries, 4e-15 on coefficients.
+    /// are ≤ 1 (rotation) and ≤ 2 (translation): bound 2e-15 on both (seen 6.7e-16).
     #[test]
     fn matrix_round_trip(t in pose()) {
         let m = t.to_homogeneous();
@@ -53,22 +54,23 @@ proptest! {
         let m2 = back.to_homogeneous();
         let e = (0..4).flat_map(|i| (0..4).map(move |j| (i, j)))
             .map(|(i, j)| (m[i][j] - m2[i][j]).abs()).fold(0.0, f64::max);
-        prop_assert!(e < 4e-15, "matrix error {e:e}");
+        prop_assert!(e < 2e-15, "matrix error {e:e}");
         let e = pose_diff(back, t);
-        prop_assert!(e < 4e-15, "dual quaternion error {e:e}");
+        prop_assert!(e < 2e-15, "dual quaternion error {e:e}");
     }
 
     /// The same round trip within 1e-9 rad of 180°, where the trace branch (3.42) would lose
-    /// everything and the diagonal branches (3.43–3.45) must take over: same bounds.
+    /// everything and the diagonal branches (3.43–3.45) must take over: same bounds (seen
+    /// 6.7e-16), and 8e-16 on the quaternion alone (seen 4.4e-16).
     #[test]
     fn matrix_round_trip_near_half_turn(q in near_half_turn(), p in translation()) {
         let t = UnitDualQuaternion::from_rotation_translation(q, p);
         let back = UnitDualQuaternion::try_from_homogeneous(t.to_homogeneous(), 1e-12).unwrap();
         let e = pose_diff(back, t);
-        prop_assert!(e < 4e-15, "error {e:e}");
+        prop_assert!(e < 2e-15, "error {e:e}");
         let r = q.to_rotation_matrix();
         let q2 = Quaternion::from_rotation_matrix(r);
-        prop_assert!(rotation_diff(q, q2) < 2e-16 * 4.0, "rotation error {:e}", rotation_diff(q, q2));
+        prop_assert!(rotation_diff(q, q2) < 8e-16, "rotation error {:e}", rotation_diff(q, q2));
         prop_assert!(q2.w >= 0.0);
     }
 
@@ -83,32 +85,32 @@ proptest! {
     }
 
     /// exp(log t) = t. log and exp each cost a handful of rounded operations on numbers ≤ 2:
-    /// bound 1e-14 (the angle-dependent factors are computed to a few ulp).
+    /// bound 3e-15 (seen 8.9e-16; the angle-dependent factors are computed to a few ulp).
     #[test]
     fn log_exp_round_trip(t in pose()) {
         let e = pose_diff(UnitDualQuaternion::exp(t.log()), t);
-        prop_assert!(e < 1e-14, "error {e:e}");
+        prop_assert!(e < 3e-15, "error {e:e}");
         // The logarithm is pure.
         let l = t.log();
         prop_assert!(l.real.w == 0.0 && l.dual.w == 0.0);
     }
 
     /// exp(log t) = t for rotations below 1e-8 rad (down to 0), where the series are used:
-    /// same bound, and nothing is NaN.
+    /// bound 1e-15 (seen 1.1e-16: only the halving and doubling of t round), and nothing is NaN.
     #[test]
     fn log_exp_round_trip_tiny_angles(q in tiny_rotation(), p in translation()) {
         let t = UnitDualQuaternion::from_rotation_translation(q, p);
         let l = t.log();
         prop_assert!(l.to_array().iter().all(|c| c.is_finite()));
         let e = pose_diff(UnitDualQuaternion::exp(l), t);
-        prop_assert!(e < 1e-14, "error {e:e}");
+        prop_assert!(e < 1e-15, "error {e:e}");
         // For such angles log ≈ (θ l/2, t/2): the dual part is half the translation to
         // within |t|·θ (the rotation's effect), ≤ 4e-8.
         prop_assert!(max_diff3(l.dual.vector(), [p[0] / 2.0, p[1] / 2.0, p[2] / 2.0]) < 4e-8);
     }
 
     /// log(exp ξ) = ξ for twists with rotation part below π/2 (half-angle, so a
-    /// rotation below π, where the log is the principal one): bound 1e-14.
+    /// rotation below π, where the log is the principal one): bound 4e-15 (seen 1.3e-15).
     #[test]
     fn exp_log_round_trip(axis in unit_vector(), h in 0.0f64..1.5, b in translation()) {
         let xi = DualQuaternion::new(
@@ -117,48 +119,50 @@ proptest! {
         );
         let back = UnitDualQuaternion::exp(xi).log();
         let e = (0..8).map(|i| (back.to_array()[i] - xi.to_array()[i]).abs()).fold(0.0, f64::max);
-        prop_assert!(e < 1e-14, "error {e:e}");
+        prop_assert!(e < 4e-15, "error {e:e}");
     }
 
-    /// Quaternion log/exp round trip, including tiny angles: bound 2e-16·4.
+    /// Quaternion log/exp round trip, including tiny and near-π angles: bound 8e-16 (seen 5.9e-16).
     #[test]
     fn quaternion_log_exp_round_trip(q in prop_oneof![rotation(), tiny_rotation(), near_half_turn()]) {
         let back = q.log().exp();
         prop_assert!((back - q).norm() < 8e-16, "error {:e}", (back - q).norm());
     }
 
-    /// Powers add: tᵃ tᵇ = tᵃ⁺ᵇ (same screw axis): bound 2e-14 (two exp, one log, one product).
+    /// Powers add: tᵃ tᵇ = tᵃ⁺ᵇ (same screw axis). Exponents up to ±2 each scale the
+    /// logarithm up to 4×, so the intermediate dual parts reach ~7 (ulp 8.9e-16): bound 1e-14
+    /// (seen 4.3e-15 over 100 000 cases).
     #[test]
     fn powers_add(t in pose(), a in -2.0f64..2.0, b in -2.0f64..2.0) {
         let e = pose_diff(t.powf(a) * t.powf(b), t.powf(a + b));
-        prop_assert!(e < 2e-14, "error {e:e}");
+        prop_assert!(e < 1e-14, "error {e:e}");
     }
 
-    /// ScLERP starts at a and ends at b (up to sign): bound 1e-14.
+    /// ScLERP starts at a and ends at b (up to sign): bound 4e-15 (seen 1.3e-15).
     #[test]
     fn sclerp_endpoints(a in pose(), b in pose()) {
-        prop_assert!(pose_diff(a.sclerp(b, 0.0), a) < 1e-14);
+        prop_assert!(pose_diff(a.sclerp(b, 0.0), a) < 4e-15);
         let e = pose_diff(a.sclerp(b, 1.0), b);
-        prop_assert!(e < 1e-14, "error {e:e}");
+        prop_assert!(e < 4e-15, "error {e:e}");
         // The sign of b does not change the path.
         let minus_b = UnitDualQuaternion::from_parts_unchecked(-b.real(), -b.dual());
-        prop_assert!(pose_diff(a.sclerp(minus_b, 0.37), a.sclerp(b, 0.37)) < 1e-14);
+        prop_assert!(pose_diff(a.sclerp(minus_b, 0.37), a.sclerp(b, 0.37)) < 4e-15);
     }
 
     /// Constant screw velocity: the motion over [τ, τ+Δ] is the same for every τ, it is the
     /// Δ-th power of the whole relative motion, and the path is the short one (turns ≤ π).
-    /// Three products and two log/exp pairs: bound 2e-14.
+    /// Several products and log/exp pairs: bound 5e-15 (seen 1.8e-15); angles 2e-15 (seen 6.7e-16).
     #[test]
     fn sclerp_has_constant_screw_velocity(
         a in pose(), b in pose(), t1 in 0.0f64..0.8, t2 in 0.0f64..0.8, dt in 0.0f64..0.2
     ) {
         let step = |t: f64| a.sclerp(b, t).inverse() * a.sclerp(b, t + dt);
         let e = pose_diff(step(t1), step(t2));
-        prop_assert!(e < 2e-14, "error {e:e}");
+        prop_assert!(e < 5e-15, "error {e:e}");
         let rel = a.inverse() * b;
         let (whole_angle, _) = a.distance(b);
         let (step_angle, _) = a.sclerp(b, t1).distance(a.sclerp(b, t1 + dt));
-        prop_assert!((step_angle - dt * whole_angle).abs() < 1e-13);
+        prop_assert!((step_angle - dt * whole_angle).abs() < 2e-15);
         prop_assert!(whole_angle <= std::f64::consts::PI);
         // The step is the Δ-th power of the short-way relative motion.
         let rel = if rel.real().w < 0.0 {
@@ -166,7 +170,7 @@ proptest! {
         } else {
             rel
         };
-        prop_assert!(pose_diff(step(t1), rel.powf(dt)) < 2e-14);
+        prop_assert!(pose_diff(step(t1), rel.powf(dt)) < 5e-15);
     }
 
     /// ScLERP between poses with the same rotation moves the translation linearly:
@@ -260,17 +264,23 @@ proptest! {
     }
 
     /// Screw parameters reproduce the transform, with a unit axis and a moment orthogonal to
-    /// it (bound 1e-13: the moment grows like cot(θ/2) for small angles, and its rounding
-    /// with it, before sin(θ/2) scales it back); and a screw built from axis point, angle and slide moves points as
+    /// it, including angles below 1e-8 (bound 3e-15, seen 6.7e-16: the moment grows like
+    /// cot(θ/2) for small angles, but its relative rounding stays a few ulp and sin(θ/2)
+    /// scales it back; orthogonality is checked relative to |m|); and a screw built from axis point, angle and slide moves points as
     /// rotate-about-the-line-then-slide does.
     #[test]
-    fn screw_round_trip(t in pose()) {
+    fn screw_round_trip(t in prop_oneof![
+        pose(),
+        (tiny_rotation(), translation()).prop_map(|(q, p)| UnitDualQuaternion::from_rotation_translation(q, p)),
+    ]) {
         let s = t.screw();
         prop_assert!((s.axis.iter().map(|c| c * c).sum::<f64>().sqrt() - 1.0).abs() < 4e-16);
-        prop_assert!((0..3).map(|i| s.axis[i] * s.moment[i]).sum::<f64>().abs() < 1e-13);
+        let moment_norm = s.moment.iter().map(|c| c * c).sum::<f64>().sqrt();
+        let l_dot_m = (0..3).map(|i| s.axis[i] * s.moment[i]).sum::<f64>();
+        prop_assert!(l_dot_m.abs() <= 4e-16 * (1.0 + moment_norm), "l·m = {l_dot_m:e}, |m| = {moment_norm:e}");
         prop_assert!((0.0..=std::f64::consts::PI).contains(&s.angle));
         let e = pose_diff(UnitDualQuaternion::from_screw(s), t);
-        prop_assert!(e < 1e-13, "error {e:e}");
+        prop_assert!(e < 3e-15, "error {e:e}");
     }
 
     #[test]
@@ -293,14 +303,15 @@ proptest! {
         prop_assert!((q.rotation_angle() - angle).abs() < 1e-15);
     }
 
-    /// Quaternion slerp: endpoints, shortest path, constant angular velocity (bound 1e-14).
+    /// Quaternion slerp: endpoints, shortest path, constant angular velocity (bound 2e-15,
+    /// seen 5.6e-16).
     #[test]
     fn slerp_properties(a in rotation(), b in rotation(), t in 0.0f64..1.0) {
         prop_assert!(rotation_diff(a.slerp(b, 0.0), a) < 1e-15);
         prop_assert!(rotation_diff(a.slerp(b, 1.0), b) < 1e-15);
         let whole = a.angle_to(b);
         prop_assert!(whole <= std::f64::consts::PI);
-        prop_assert!((a.angle_to(a.slerp(b, t)) - t * whole).abs() < 1e-14);
-        prop_assert!((a.slerp(b, t).angle_to(b) - (1.0 - t) * whole).abs() < 1e-14);
+        prop_assert!((a.angle_to(a.slerp(b, t)) - t * whole).abs() < 2e-15);
+        prop_assert!((a.slerp(b, t).angle_to(b) - (1.0 - t) * whole).abs() < 2e-15);
     }
 }
