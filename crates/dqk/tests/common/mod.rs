@@ -1,0 +1,84 @@
+//! Helpers shared by the CLI tests: run the built `dqk` binary and read its JSON answers.
+#![allow(dead_code)] // each test file uses a different subset
+
+use serde_json::Value;
+
+/// What one run of the binary produced.
+pub struct Run {
+    pub code: i32,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+impl Run {
+    /// The stdout as one JSON value (one-shot mode).
+    pub fn json(&self) -> Value {
+        serde_json::from_str(&self.stdout)
+            .unwrap_or_else(|e| panic!("stdout is not one JSON value ({e}): {}", self.stdout))
+    }
+
+    /// Every stdout line as a JSON value (JSON Lines mode).
+    pub fn json_lines(&self) -> Vec<Value> {
+        self.stdout
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("bad line {l}: {e}")))
+            .collect()
+    }
+}
+
+/// Runs `dqk args…` with `stdin`.
+pub fn dqk(args: &[&str], stdin: &str) -> Run {
+    let output = assert_cmd::Command::cargo_bin("dqk")
+        .expect("the dqk binary is built for integration tests")
+        .args(args)
+        .write_stdin(stdin.to_owned())
+        .output()
+        .expect("dqk runs");
+    Run {
+        code: output.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&output.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
+    }
+}
+
+/// Path of a file of the workspace's `robots/` folder.
+pub fn robot_file(name: &str) -> String {
+    format!("{}/../../robots/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A JSON array of numbers as `Vec<f64>`.
+pub fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap_or_else(|| panic!("not a number: {x}")))
+        .collect()
+}
+
+/// Largest absolute difference of two equally long vectors.
+pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "{a:?} vs {b:?}");
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Comma-joined numbers for a command-line argument (full precision).
+pub fn csv(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| format!("{v:?}"))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+pub const BUILT_IN: [&str; 9] = [
+    "ur3", "ur3e", "ur5", "ur5e", "ur10", "ur10e", "ur16e", "ur20", "ur30",
+];
+
+/// DESIGN.md §4: the UR5 known value, `base` → `tool0`.
+pub const UR5_JOINTS: [f64; 6] = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
+pub const UR5_T: [f64; 3] = [-0.588803324, -0.241363103, 0.367353614];
+pub const UR5_Q: [f64; 4] = [0.755338858, 0.613576534, -0.229529671, -0.017411952];
+pub const UR5_OTHER: [f64; 6] = [0.1, 0.039090862, -1.3, 0.960909138, 0.5, 0.6];
