@@ -217,7 +217,8 @@ impl Quaternion {
             return Err(DqError::NonFinite { what: "quaternion" });
         }
         let norm = self.norm();
-        if (norm - 1.0).abs() > tolerance {
+        // A NaN tolerance rejects rather than accepts.
+        if (norm - 1.0).abs() > tolerance || tolerance.is_nan() {
             return Err(DqError::NotUnit { norm, tolerance });
         }
         Ok(self.scale(1.0 / norm))

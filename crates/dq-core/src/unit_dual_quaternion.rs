@@ -137,7 +137,10 @@ impl UnitDualQuaternion {
         }
         let real_norm_error = dq.real.norm() - 1.0;
         let real_dot_dual = dq.real.dot(dq.dual);
-        if real_norm_error.abs() > tolerance || real_dot_dual.abs() > tolerance {
+        if real_norm_error.abs() > tolerance
+            || real_dot_dual.abs() > tolerance
+            || tolerance.is_nan()
+        {
             return Err(DqError::NotRigidDual {
                 real_norm_error,
                 real_dot_dual,

@@ -26,6 +26,20 @@ fn quaternion_to_unit() {
         matches!(Quaternion::ZERO.to_unit(1e-3), Err(DqError::NotUnit { norm, .. }) if norm == 0.0)
     );
     assert!(e.to_string().contains("1.01"));
+    // A NaN tolerance rejects rather than accepts.
+    assert!(Quaternion::IDENTITY.to_unit(f64::NAN).is_err());
+    let id = UnitDualQuaternion::IDENTITY.to_dual_quaternion();
+    assert!(UnitDualQuaternion::try_from_dual(id, f64::NAN).is_err());
+    assert!(UnitDualQuaternion::try_from_homogeneous(I4, f64::NAN).is_err());
+    assert!(
+        UnitDualQuaternion::try_from_axis_angle_translation(
+            [0.0, 0.0, 1.0],
+            0.0,
+            [0.0; 3],
+            f64::NAN
+        )
+        .is_err()
+    );
 }
 
 #[test]
