@@ -66,7 +66,7 @@ impl IkTask {
     /// use dqk::ik::{IkOptions, IkTask};
     /// let wrist = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
     /// let err = IkTask::new(&wrist, IkOptions::default()).unwrap_err();
-    /// assert!(err.contains("has 4 moving joints"));
+    /// assert!(err.contains("has 5 moving joints"));
     /// ```
     pub fn new(chain: &Chain, options: IkOptions) -> Result<Self, String> {
         let solver = UrSolver::from_chain(chain).map_err(|e| {
