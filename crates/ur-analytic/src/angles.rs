@@ -14,5 +14,9 @@ use core::f64::consts::{PI, TAU};
 #[must_use]
 pub fn wrap_angle(angle: f64) -> f64 {
     let wrapped = angle - TAU * (angle / TAU).round();
-    if wrapped <= -PI { wrapped + TAU } else { wrapped }
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
 }

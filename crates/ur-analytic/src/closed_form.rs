@@ -23,17 +23,24 @@ use crate::{
 /// beyond 1e-6 rad (its error is about ε / |sin θ5|), so it is taken from the caller.
 pub const WRIST_SINGULAR: f64 = 1e-10;
 
-/// Relative slack on the two square-root arguments (shoulder and elbow), absorbing the
-/// rounding of a pose that sits exactly on a boundary. A pose this close to the boundary is
-/// solved with the merged root; its residual stays at the rounding level.
-const ROOT_SLACK: f64 = 64.0 * f64::EPSILON;
+/// Slack, in units of the arm's size, on the two reach conditions (wrist centre outside the
+/// shoulder cylinder; wrist-1 centre within the elbow's annulus). A pose's coordinates carry a
+/// rounding error of a few ulp of the arm's size, so a pose that sits exactly on one of these
+/// boundaries can land slightly outside it; within this slack it is solved with the merged
+/// root, and its residual stays at the size of the slack (≈ 5e-14 of the reach).
+const LENGTH_SLACK: f64 = 256.0 * f64::EPSILON;
+
+/// Relative reach miss (in units of the arm's size) up to which a branch is still handed to
+/// the solver's polish; see the elbow step of [`solve_dh`].
+const NEAR_MISS: f64 = 1e-9;
 
 /// All closed-form solutions of `pose` (frame 0 → frame 6 of `geometry`'s DH model).
 ///
 /// `theta6_if_singular` is the θ6 used when the wrist is singular (sin θ5 ≈ 0), where only
 /// θ4 + θ6 is determined; pass the seed's θ6, or 0. Residuals are left `NaN` (see
-/// [`crate::UrSolver::solve`] for the checked form). No heap allocation; never NaN in the
-/// output angles. The geometry must satisfy [`UrGeometry::validate`].
+/// [`crate::UrSolver::solve`] for the checked form, which also polishes the rare answer that
+/// lies on a reach boundary within rounding). No heap allocation; never NaN in the output
+/// angles. The geometry must satisfy [`UrGeometry::validate`].
 ///
 /// ```
 /// use ur_analytic::{solve_dh, UrGeometry, UrSolver};
@@ -86,13 +93,17 @@ pub fn solve_dh(
     let p05 = [p[0] - d6 * a[0], p[1] - d6 * a[1], p[2] - d6 * a[2]];
     let radius2 = p05[0] * p05[0] + p05[1] * p05[1];
     let disc = radius2 - d4 * d4;
-    if disc < -ROOT_SLACK * (radius2 + d4 * d4) || radius2 == 0.0 {
+    let scale = d1.abs() + a2.abs() + a3.abs() + d4.abs() + d5.abs() + d6.abs();
+    let slack = LENGTH_SLACK * (scale + p[0].abs() + p[1].abs() + p[2].abs());
+    // |r − |d4|| ≤ slack, written on r² − d4² = (r − |d4|)(r + |d4|).
+    let shoulder_slack = slack * (radius2.sqrt() + d4.abs());
+    if disc < -shoulder_slack || radius2 == 0.0 {
         return IkSolutions::none(Unreachable::WristCentreInsideShoulderCylinder {
             radius: radius2.sqrt(),
             d4: d4.abs(),
         });
     }
-    let shoulder_merged = disc <= ROOT_SLACK * (radius2 + d4 * d4);
+    let shoulder_merged = disc <= shoulder_slack;
     let root = if shoulder_merged { 0.0 } else { disc.sqrt() };
 
     let mut out = IkSolutions::new();
@@ -124,16 +135,23 @@ pub fn solve_dh(
         let cos_half = (e.w * e.w + e.z * e.z).sqrt();
         let beta = 2.0 * atan2(sin_half, cos_half);
         let wrist_singular = sin_half <= WRIST_SINGULAR || cos_half <= WRIST_SINGULAR;
-        let (theta234, theta6) = if !wrist_singular {
+        // At a wrist singularity θ6 may have to leave the hint for the elbow to reach; it is
+        // then put on the reach boundary, where the elbow is stretched or folded.
+        let (theta234, theta6, elbow_on_boundary) = if !wrist_singular {
             let sigma = atan2(e.z, e.w);
             let delta = atan2(-e.x, e.y);
-            (sigma + delta, sigma - delta)
-        } else if sin_half <= WRIST_SINGULAR {
-            // θ5 ≈ 0: only θ234 + θ6 = 2σ is fixed.
-            (2.0 * atan2(e.z, e.w) - theta6_if_singular, theta6_if_singular)
+            (sigma + delta, sigma - delta, false)
         } else {
-            // θ5 ≈ π: only θ234 − θ6 = 2δ is fixed.
-            (2.0 * atan2(-e.x, e.y) + theta6_if_singular, theta6_if_singular)
+            let reach = PlanarReach::new(geometry, c1, s1, k, p05[2], n, o);
+            let (theta6, moved) = reach.theta6_nearest(theta6_if_singular, slack);
+            let theta234 = if sin_half <= WRIST_SINGULAR {
+                // θ5 ≈ 0: only θ234 + θ6 = 2σ is fixed.
+                2.0 * atan2(e.z, e.w) - theta6
+            } else {
+                // θ5 ≈ π: only θ234 − θ6 = 2δ is fixed.
+                2.0 * atan2(-e.x, e.y) + theta6
+            };
+            (theta234, theta6, moved)
         };
 
         let wrist_signs: &[Sign] = if wrist_singular {
@@ -143,7 +161,11 @@ pub fn solve_dh(
         };
         for &wrist in wrist_signs {
             // Wrist sign −: (θ5, θ234, θ6) = (−β, α, γ); sign +: (β, α + π, γ + π).
-            let flip = if wrist == Sign::Negative { 0.0 } else { core::f64::consts::PI };
+            let flip = if wrist == Sign::Negative {
+                0.0
+            } else {
+                core::f64::consts::PI
+            };
             let theta5 = wrist.as_f64() * beta;
             let theta6 = wrap_angle(theta6 + flip);
             let theta234 = theta234 + flip;
@@ -154,16 +176,25 @@ pub fn solve_dh(
                 p05[1] + d5 * (s6 * n[1] + c6 * o[1]),
                 p05[2] + d5 * (s6 * n[2] + c6 * o[2]),
             ];
-            // The planar target in frame 1.
-            let px = c1 * p04[0] + s1 * p04[1];
+            // The planar target in frame 1. Its x is `x1 · p05 − d5 x1 · z4`, where `x1 · p05`
+            // is the root `k` itself and `x1 · z4` is stationary in θ1 (z4 ⟂ z1): written so,
+            // it does not inherit θ1's ill-conditioning near the shoulder singularity.
+            let px = k + d5 * (c1 * (s6 * n[0] + c6 * o[0]) + s1 * (s6 * n[1] + c6 * o[1]));
             let py = p04[2] - d1;
             let cos3 = (px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
             closest_cos3 = closest_cos3.min(cos3.abs());
+            // The length slack as a slack on cos θ3: d(cos θ3)/dL = L / |a2·a3|.
+            let per_length = (px * px + py * py).sqrt() / (a2 * a3).abs();
+            let elbow_slack = slack * per_length;
             let excess = cos3.abs() - 1.0;
-            if excess > ROOT_SLACK {
+            // Beyond the slack but within NEAR_MISS the wrist-1 centre misses the elbow's
+            // reach by less than θ1's own uncertainty can explain near the shoulder
+            // singularity (θ1 error ≈ ε·r/h): the branch is kept on the boundary and the
+            // solver polishes it on the chain, keeping it only if it then reproduces the pose.
+            if excess > NEAR_MISS * scale * per_length {
                 continue;
             }
-            let elbow_merged = excess >= -ROOT_SLACK;
+            let elbow_merged = elbow_on_boundary || excess >= -elbow_slack;
             let sin3_abs = if elbow_merged {
                 0.0
             } else {
@@ -182,14 +213,7 @@ pub fn solve_dh(
                 let theta2 = atan2(py * ka - px * kb, px * ka + py * kb);
                 let theta4 = wrap_angle(theta234 - theta2 - theta3);
                 out.push(IkSolution {
-                    joints: [
-                        theta1,
-                        theta2,
-                        theta3,
-                        theta4,
-                        wrap_angle(theta5),
-                        theta6,
-                    ],
+                    joints: [theta1, theta2, theta3, theta4, wrap_angle(theta5), theta6],
                     branch: Branch {
                         shoulder,
                         wrist,
@@ -211,6 +235,66 @@ pub fn solve_dh(
         });
     }
     out
+}
+
+/// The elbow's reach as a function of θ6 at a wrist singularity. There the joint-5 axis lies
+/// in the arm plane and turns with θ6, so the wrist-1 centre runs on a circle of radius `d5`
+/// about the wrist centre: `L²(θ6) = A + B cos(θ6 − φ)`, and only the θ6 for which `L` lies
+/// between `|a2| − |a3|` and `|a2| + |a3|` reach.
+struct PlanarReach {
+    a: f64,
+    b: f64,
+    phi: f64,
+    l2_min: f64,
+    l2_max: f64,
+}
+
+impl PlanarReach {
+    /// `wx` is the wrist centre's x in the arm plane (the θ1 root `k`), `z5` its height.
+    fn new(g: &UrGeometry, c1: f64, s1: f64, wx: f64, z5: f64, n: [f64; 3], o: [f64; 3]) -> Self {
+        let planar = |v: [f64; 3]| (c1 * v[0] + s1 * v[1], v[2]);
+        let wy = z5 - g.d1;
+        let (nx, ny) = planar(n);
+        let (ox, oy) = planar(o);
+        let (pn, po) = (wx * nx + wy * ny, wx * ox + wy * oy);
+        let (l_min, l_max) = ((g.a2.abs() - g.a3.abs()).abs(), g.a2.abs() + g.a3.abs());
+        Self {
+            a: wx * wx + wy * wy + g.d5 * g.d5,
+            b: 2.0 * g.d5 * (pn * pn + po * po).sqrt(),
+            phi: atan2(pn, po),
+            l2_min: l_min * l_min,
+            l2_max: l_max * l_max,
+        }
+    }
+
+    /// `(hint, false)` when the elbow reaches with it (within the length slack `slack`);
+    /// else `(θ6, true)` with the reaching θ6 nearest to it (on the boundary, where the elbow
+    /// is stretched or folded); `(hint, false)` when none reaches (the branch is then out of
+    /// reach and reported so).
+    fn theta6_nearest(&self, hint: f64, slack: f64) -> (f64, bool) {
+        if self.b <= f64::EPSILON * self.a {
+            return (hint, false);
+        }
+        let l2 = self.a + self.b * (hint - self.phi).cos();
+        let (l_min, l_max) = (self.l2_min.sqrt(), self.l2_max.sqrt());
+        if l2 >= self.l2_min - 2.0 * l_min * slack && l2 <= self.l2_max + 2.0 * l_max * slack {
+            return (hint, false);
+        }
+        let lo = ((self.l2_min - self.a) / self.b).max(-1.0);
+        let hi = ((self.l2_max - self.a) / self.b).min(1.0);
+        if lo > hi {
+            return (hint, false);
+        }
+        // Reaching set: |ψ| ∈ [acos(hi), acos(lo)] with ψ = θ6 − φ.
+        let (psi_min, psi_max) = (hi.acos(), lo.acos());
+        let psi = wrap_angle(hint - self.phi);
+        let clamped = psi.abs().clamp(psi_min, psi_max);
+        if clamped == psi.abs() {
+            (hint, false)
+        } else {
+            (wrap_angle(self.phi + clamped.copysign(psi)), true)
+        }
+    }
 }
 
 /// `(a, b) / |(a, b)|`.

@@ -20,10 +20,12 @@
 //! ```
 
 mod angles;
+mod batch;
 mod closed_form;
 mod error;
 mod geometry;
 mod recognise;
+mod refine;
 mod solution;
 mod solver;
 mod trig;

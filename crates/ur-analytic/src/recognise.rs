@@ -250,7 +250,10 @@ impl UrSolver {
         )?;
         let (_, o1, gap12) = l1.closest(&l2);
         check.distance(&format!("{} intersecting", pair(0, 1)), gap12)?;
-        let l4_ideal = Line { point: l4.point, dir: z1 };
+        let l4_ideal = Line {
+            point: l4.point,
+            dir: z1,
+        };
         let (_, o4, gap45) = l4_ideal.closest(&l5);
         check.distance(&format!("{} intersecting", pair(3, 4)), gap45)?;
         let (_, o5, gap56) = l5.closest(&l6);
@@ -267,7 +270,10 @@ impl UrSolver {
         let (a2, a3) = (-norm(v2), -norm(v3));
         if a2 == 0.0 || a3 == 0.0 {
             return Err(UrError::NotUrShaped {
-                condition: format!("{} apart (the upper arm or forearm has zero length)", pair(1, 2)),
+                condition: format!(
+                    "{} apart (the upper arm or forearm has zero length)",
+                    pair(1, 2)
+                ),
                 size: a2.abs().min(a3.abs()),
                 tolerance: 0.0,
             });
@@ -310,16 +316,25 @@ impl UrSolver {
             })
         });
 
-        let ideal =
-            UrSolver::from_parts(geometry, base_to_dh, dh_to_tip, map, limits, None)?;
+        let ideal = UrSolver::from_parts(geometry, base_to_dh, dh_to_tip, map, limits, None)?;
         let deviation = probe_configurations()
             .map(|q| crate::solver::residual(&ideal.fk(&q), &fk6(chain, &q)))
             .fold(0.0, f64::max);
-        check.distance("the ideal UR model reproducing the chain's forward kinematics", deviation)?;
+        check.distance(
+            "the ideal UR model reproducing the chain's forward kinematics",
+            deviation,
+        )?;
         if deviation <= tolerance.exact {
             Ok(ideal)
         } else {
-            UrSolver::from_parts(geometry, base_to_dh, dh_to_tip, map, limits, Some(chain.clone()))
+            UrSolver::from_parts(
+                geometry,
+                base_to_dh,
+                dh_to_tip,
+                map,
+                limits,
+                Some(chain.clone()),
+            )
         }
     }
 }

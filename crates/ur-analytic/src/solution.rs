@@ -203,7 +203,7 @@ pub const MAX_SOLUTIONS: usize = 8;
 /// assert_eq!(sols.len(), 8);
 /// assert!(sols.unreachable().is_none());
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct IkSolutions {
     items: [IkSolution; MAX_SOLUTIONS],
     len: usize,
@@ -224,6 +224,13 @@ const EMPTY_SOLUTION: IkSolution = IkSolution {
     },
     residual: f64::NAN,
 };
+
+/// Two lists are equal when they hold the same solutions (bit for bit) and the same reason.
+impl PartialEq for IkSolutions {
+    fn eq(&self, other: &Self) -> bool {
+        self.as_slice() == other.as_slice() && self.unreachable == other.unreachable
+    }
+}
 
 impl Default for IkSolutions {
     fn default() -> Self {

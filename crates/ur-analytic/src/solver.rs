@@ -3,7 +3,18 @@
 use chain::{Chain, DhConvention, DhJoint, JointLimits};
 use dq_core::UnitDualQuaternion;
 
-use crate::{IkSolution, IkSolutions, UrError, UrGeometry, Unreachable, solve_dh, wrap_angle};
+use crate::refine::newton;
+use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, solve_dh, wrap_angle};
+
+/// Exact-path answers whose residual exceeds this get a Newton polish on the ideal chain.
+/// Only answers that sit on a reach boundary within the closed form's slack (stacked
+/// singularities) ever do; on random poses the closed form alone is at 4e-15.
+const POLISH_ABOVE: f64 = 1e-13;
+
+/// An answer is returned only if it reproduces the pose to this (metres / radians). The
+/// closed form's own answers are at rounding level; this guards the boundary-slack and the
+/// refined answers, so that nothing that misses the pose is presented as a solution.
+const ACCEPT_RESIDUAL: f64 = 1e-10;
 
 /// Which computation produced a solver's answers.
 ///
@@ -186,7 +197,7 @@ impl UrSolver {
     /// assert_eq!(sols.len(), 6);
     /// let singular: Vec<_> = sols.iter().filter(|s| s.singularity.wrist).collect();
     /// assert_eq!(singular.len(), 2);
-    /// assert!(singular.iter().all(|s| s.joints[5] == 0.0));
+    /// assert!(singular.iter().all(|s| s.joints[5].abs() < 1e-14));
     /// ```
     #[must_use]
     pub fn solve(&self, pose: &UnitDualQuaternion) -> IkSolutions {
@@ -217,30 +228,45 @@ impl UrSolver {
             return sols;
         }
         for s in sols.as_mut_slice() {
-            s.joints = self.map.from_dh(&s.joints);
+            match &self.refine_on {
+                None => {
+                    s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
+                    if s.residual > POLISH_ABOVE {
+                        s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
+                    }
+                    s.joints = self.map.from_dh(&s.joints);
+                }
+                Some(chain) => {
+                    s.joints = self.map.from_dh(&s.joints);
+                    s.residual = newton(chain, pose, &mut s.joints);
+                }
+            }
         }
-        if let Some(_chain) = &self.refine_on {
-            // Refinement arrives with the chain's Jacobian.
+        let best = sols
+            .iter()
+            .map(|s| s.residual)
+            .fold(f64::INFINITY, f64::min);
+        let all_on_elbow_boundary = sols.iter().all(|s| s.singularity.elbow);
+        sols.retain(|s| s.residual <= ACCEPT_RESIDUAL && s.joints.iter().all(|v| v.is_finite()));
+        if sols.is_empty() {
+            // Only boundary candidates that the polish could not bring onto the pose: the
+            // pose is out of the elbow's reach by more than rounding.
+            sols.set_unreachable(if all_on_elbow_boundary && self.refine_on.is_none() {
+                Unreachable::ElbowOutOfReach { cos_theta3: 1.0 }
+            } else {
+                Unreachable::RefinementFailed { residual: best }
+            });
+            return sols;
         }
         let limits = self.limits;
-        sols.retain(|s| s.joints.iter().all(|v| v.is_finite()));
         for s in sols.as_mut_slice() {
             for (value, limit) in s.joints.iter_mut().zip(limits) {
                 *value = into_limits(*value, limit);
             }
         }
-        sols.retain(|s| {
-            s.joints
-                .iter()
-                .zip(limits)
-                .all(|(v, l)| l.contains(*v))
-        });
+        sols.retain(|s| s.joints.iter().zip(limits).all(|(v, l)| l.contains(*v)));
         if sols.is_empty() {
             sols.set_unreachable(Unreachable::OutsideJointLimits);
-            return sols;
-        }
-        for s in sols.as_mut_slice() {
-            s.residual = residual(&self.fk(&s.joints), pose);
         }
         sols
     }
@@ -368,7 +394,11 @@ fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
     let near = value + tau * ((target - value) / tau).round();
     let candidates = [near - tau, near, near + tau];
     let bounded = limits.lower.is_finite() || limits.upper.is_finite();
-    let mut best = if bounded && !limits.contains(value) { f64::NAN } else { value };
+    let mut best = if bounded && !limits.contains(value) {
+        f64::NAN
+    } else {
+        value
+    };
     for c in candidates {
         if limits.contains(c) && (best.is_nan() || (c - target).abs() < (best - target).abs()) {
             best = c;

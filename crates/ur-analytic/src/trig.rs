@@ -63,7 +63,11 @@ pub(crate) fn atan2(y: f64, x: f64) -> f64 {
         return y.atan2(x);
     }
     if ay == 0.0 && ax == 0.0 {
-        return if x.is_sign_negative() { PI.copysign(y) } else { y };
+        return if x.is_sign_negative() {
+            PI.copysign(y)
+        } else {
+            y
+        };
     }
     let swap = ay > ax;
     let t = if swap { ax / ay } else { ay / ax };

@@ -1,0 +1,96 @@
+//! Helpers shared by the ur-analytic integration tests.
+#![allow(dead_code)]
+
+use std::f64::consts::PI;
+
+use ur_analytic::{IkSolution, IkSolutions, UrGeometry, wrap_angle};
+
+/// A small deterministic generator (xorshift64*), so every run tests the same vectors.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
+        bits as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    /// Six joint angles uniform in [−π, π).
+    pub fn joints(&mut self) -> [f64; 6] {
+        std::array::from_fn(|_| self.range(-PI, PI))
+    }
+}
+
+/// Largest joint difference modulo 2π.
+pub fn joint_gap(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| wrap_angle(x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The solution closest (modulo 2π) to `q`, and its gap.
+pub fn closest<'a>(sols: &'a IkSolutions, q: &[f64; 6]) -> Option<(&'a IkSolution, f64)> {
+    sols.iter()
+        .map(|s| (s, joint_gap(&s.joints, q)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// The smallest pairwise gap between the solutions (∞ for fewer than two).
+pub fn min_pairwise_gap(sols: &IkSolutions) -> f64 {
+    let s = sols.as_slice();
+    let mut best = f64::INFINITY;
+    for i in 0..s.len() {
+        for j in i + 1..s.len() {
+            best = best.min(joint_gap(&s[i].joints, &s[j].joints));
+        }
+    }
+    best
+}
+
+/// Recovery bound on the joints. The pose is reproduced to rounding (`RESIDUAL`), but the
+/// joints are only as well determined as the Jacobian allows: for a UR arm
+/// `det J = a2·a3·sin θ3·sin θ5·h` with `h = a2 cos θ2 + a3 cos(θ2+θ3) + d5 sin(θ2+θ3+θ4)` (the
+/// wrist centre's distance from the shoulder singularity), so near the elbow, wrist and
+/// shoulder singularities a pose error δ moves the joints by about δ / |sin θ3 · sin θ5 · h/reach|.
+/// The bound scales with that conditioning, so it is equally strict everywhere.
+pub fn recovery_bound(g: &UrGeometry, q: &[f64; 6]) -> f64 {
+    let h = g.a2 * q[1].cos() + g.a3 * (q[1] + q[2]).cos() + g.d5 * (q[1] + q[2] + q[3]).sin();
+    let reach = g.a2.abs() + g.a3.abs();
+    let sigma = (q[2].sin() * q[4].sin() * h / reach).abs();
+    1e-11 + 1e-14 / sigma.max(1e-300)
+}
+
+/// The smallest singular value of the UR arm's geometric Jacobian at `q` (DH frames).
+pub fn sigma_min(g: &UrGeometry, q: &[f64; 6]) -> f64 {
+    let h = std::f64::consts::FRAC_PI_2;
+    let rows = [
+        chain::DhJoint::revolute(g.d1, 0.0, h, 0.0),
+        chain::DhJoint::revolute(0.0, g.a2, 0.0, 0.0),
+        chain::DhJoint::revolute(0.0, g.a3, 0.0, 0.0),
+        chain::DhJoint::revolute(g.d4, 0.0, h, 0.0),
+        chain::DhJoint::revolute(g.d5, 0.0, -h, 0.0),
+        chain::DhJoint::revolute(g.d6, 0.0, 0.0, 0.0),
+    ];
+    let arm = chain::Chain::from_dh(chain::DhConvention::Standard, &rows).unwrap();
+    let mut columns = [[0.0; 6]; 6];
+    arm.jacobian(q, &mut columns).unwrap();
+    let j = nalgebra::Matrix6::from_fn(|r, c| columns[c][r]);
+    j.singular_values().min()
+}
+
+/// Recovery bound from the Jacobian's conditioning: a pose reproduced to rounding (~1e-15)
+/// pins the joints only to about 1e-15 / σ_min. At an exact singularity σ_min is 0 and the
+/// joints are not pinned at all; only the pose is checked there.
+pub fn conditioned_bound(g: &UrGeometry, q: &[f64; 6]) -> f64 {
+    1e-9 + 1e-14 / sigma_min(g, q).max(1e-300)
+}
