@@ -28,6 +28,7 @@
 //! assert!((p[0] - 1.0).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
 //! ```
 
+mod atan;
 mod dual_number;
 mod dual_quaternion;
 mod dual_quaternion_ops;
@@ -42,6 +43,7 @@ mod trig;
 mod udq_conversion;
 mod unit_dual_quaternion;
 
+pub use atan::atan2;
 pub use dual_number::DualNumber;
 pub use dual_quaternion::DualQuaternion;
 pub use error::DqError;

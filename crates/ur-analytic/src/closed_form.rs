@@ -12,9 +12,8 @@
 //! - θ3, θ2, θ4 (eq. 4.33–4.44): the frame-4 origin seen from frame 1 is the tip of the planar
 //!   two-link arm (a2, a3); θ4 is what is left of θ234.
 
-use dq_core::{Quaternion, UnitDualQuaternion, sin_cos};
+use dq_core::{Quaternion, UnitDualQuaternion, atan2, sin_cos};
 
-use crate::trig::atan2;
 use crate::{
     Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry, wrap_angle,
 };

@@ -28,7 +28,6 @@ mod recognise;
 mod refine;
 mod solution;
 mod solver;
-mod trig;
 
 pub use angles::wrap_angle;
 pub use closed_form::{WRIST_SINGULAR, solve_dh};

@@ -215,7 +215,7 @@ impl UrSolver {
             dir: [0.0; 3],
         }; 6];
         for (line, joint) in lines.iter_mut().zip(joints) {
-            frame_i = frame_i * joint.origin();
+            frame_i *= joint.origin();
             *line = Line {
                 point: frame_i.translation(),
                 dir: unit(frame_i.transform_vector(joint.axis())),

@@ -46,12 +46,12 @@ impl JointMap {
     };
 
     #[inline]
-    pub(crate) fn to_dh(&self, q: &[f64; 6]) -> [f64; 6] {
+    pub(crate) fn joints_to_dh(&self, q: &[f64; 6]) -> [f64; 6] {
         core::array::from_fn(|i| self.sign[i] * q[i] + self.offset[i])
     }
 
     #[inline]
-    pub(crate) fn from_dh(&self, theta: &[f64; 6]) -> [f64; 6] {
+    pub(crate) fn dh_to_joints(&self, theta: &[f64; 6]) -> [f64; 6] {
         core::array::from_fn(|i| wrap_angle(self.sign[i] * (theta[i] - self.offset[i])))
     }
 }
@@ -181,7 +181,7 @@ impl UrSolver {
     pub fn fk(&self, q: &[f64; 6]) -> UnitDualQuaternion {
         match &self.refine_on {
             Some(chain) => fk6(chain, q),
-            None => self.base_to_dh * fk6(&self.ideal, &self.map.to_dh(q)) * self.dh_to_tip,
+            None => self.base_to_dh * fk6(&self.ideal, &self.map.joints_to_dh(q)) * self.dh_to_tip,
         }
     }
 
@@ -234,10 +234,10 @@ impl UrSolver {
                     if s.residual > POLISH_ABOVE {
                         s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
                     }
-                    s.joints = self.map.from_dh(&s.joints);
+                    s.joints = self.map.dh_to_joints(&s.joints);
                 }
                 Some(chain) => {
-                    s.joints = self.map.from_dh(&s.joints);
+                    s.joints = self.map.dh_to_joints(&s.joints);
                     s.residual = newton(chain, pose, &mut s.joints);
                 }
             }
@@ -293,8 +293,8 @@ impl UrSolver {
         sols.iter()
             .map(|s| {
                 let mut s = *s;
-                for i in 0..6 {
-                    s.joints[i] = nearest_turn(s.joints[i], seed[i], self.limits[i]);
+                for ((value, target), limit) in s.joints.iter_mut().zip(seed).zip(self.limits) {
+                    *value = nearest_turn(*value, *target, limit);
                 }
                 (weighted_distance(&s.joints, seed, weights), s)
             })

@@ -59,7 +59,7 @@ proptest! {
 
     /// The same property with shrinking, over joints beyond ±π (every UR joint spans ±2π).
     #[test]
-    fn ur5e_round_trip_property(q in proptest::array::uniform6(-6.28f64..6.28)) {
+    fn ur5e_round_trip_property(q in proptest::array::uniform6(-std::f64::consts::TAU..std::f64::consts::TAU)) {
         let solver = UrSolver::new(UrGeometry::UR5E).unwrap();
         let sols = solver.solve(&solver.fk(&q));
         prop_assert!(sols.iter().all(|s| s.residual <= RESIDUAL));

@@ -1,11 +1,15 @@
 //! A fast, accurate two-argument arctangent.
 //!
-//! The closed-form solver turns about twenty (sine, cosine) pairs into angles per pose;
-//! with the out-of-line libm `atan2` that alone would cost more than the rest of the solve.
+//! A closed-form inverse-kinematics solve turns about twenty (sine, cosine) pairs into
+//! angles per pose; with the out-of-line libm `atan2` that alone would cost more than the
+//! rest of the solve.
 //! No well-kept crate offers an inlinable f64 `atan2` of full precision, so this is written
 //! here: reduction of `min/max` to three intervals and the minimax polynomial of fdlibm's
 //! `atan` (coefficients published with fdlibm by Sun Microsystems, freely usable). The result
 //! agrees with the correctly rounded value to about two units in the last place.
+
+// The constants are fdlibm's published values, kept digit for digit.
+#![allow(clippy::excessive_precision)]
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -54,12 +58,18 @@ fn atan_unit(t: f64) -> f64 {
 }
 
 /// `atan2(y, x)`: the angle of the point `(x, y)` in (−π, π], like [`f64::atan2`] to about
-/// two units in the last place, and inlinable. `atan2(0, 0)` is 0; non-finite input falls back
-/// to the standard library.
+/// two units in the last place, and inlinable. `atan2(±0, +0)` is ±0 and `atan2(±0, −0)` is
+/// ±π, as in the standard library; non-finite input falls back to the standard library.
+///
+/// ```
+/// let a = dq_core::atan2(1.0, -1.0);
+/// assert!((a - 3.0 * std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+/// ```
 #[inline]
-pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+#[must_use]
+pub fn atan2(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
-    if !(ax.max(ay) < f64::INFINITY) {
+    if !(ax.is_finite() && ay.is_finite()) {
         return y.atan2(x);
     }
     if ay == 0.0 && ax == 0.0 {
