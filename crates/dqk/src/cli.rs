@@ -174,7 +174,7 @@ fn run_fk(
             let names: Vec<&str> = task.chain().joints().iter().map(|j| j.name()).collect();
             CliError::Usage(format!("--{e} ({})", names.join(", ")))
         })?;
-        jsonl::write_one(&task, std::io::BufWriter::new(stdout), format)?;
+        jsonl::write_one(&task, stdout, format)?;
         return Ok(0);
     }
     run_input(
@@ -221,7 +221,7 @@ fn run_ik(
     let format = format_of(args.text);
     if let Some(pose) = one_shot {
         task.solve(&pose);
-        jsonl::write_one(&task, std::io::BufWriter::new(stdout), format)?;
+        jsonl::write_one(&task, stdout, format)?;
         return Ok(0);
     }
     run_input(
@@ -243,7 +243,7 @@ fn run_input(
     stderr: &mut dyn Write,
     format: Format,
 ) -> Result<u8, CliError> {
-    let out = std::io::BufWriter::with_capacity(1 << 16, stdout);
+    let out = stdout;
     let summary = match input {
         None | Some("-") => jsonl::run_lines(task, stdin, out, format)?,
         Some(path) => {

@@ -194,71 +194,38 @@ fn sign_str(s: Sign) -> &'static str {
     }
 }
 
-#[derive(serde::Serialize)]
-struct BranchJson {
-    shoulder: &'static str,
-    wrist: &'static str,
-    elbow: &'static str,
+/// Appends one number as JSON (shortest round-trip form; `null` for NaN).
+#[inline]
+fn push_number(out: &mut Vec<u8>, value: f64) -> std::io::Result<()> {
+    serde_json::to_writer(&mut *out, &value)?;
+    Ok(())
 }
 
-#[derive(serde::Serialize)]
-struct SingularJson {
-    wrist: bool,
-    shoulder: bool,
-    elbow: bool,
-}
-
-#[derive(serde::Serialize)]
-struct SolutionJson<'a> {
-    joints: &'a [f64; 6],
-    branch: BranchJson,
-    residual: f64,
-    singular: SingularJson,
-}
-
-impl<'a> From<&'a IkSolution> for SolutionJson<'a> {
-    fn from(s: &'a IkSolution) -> Self {
-        Self {
-            joints: &s.joints,
-            branch: BranchJson {
-                shoulder: sign_str(s.branch.shoulder),
-                wrist: sign_str(s.branch.wrist),
-                elbow: sign_str(s.branch.elbow),
-            },
-            residual: s.residual,
-            singular: SingularJson {
-                wrist: s.singularity.wrist,
-                shoulder: s.singularity.shoulder,
-                elbow: s.singularity.elbow,
-            },
+/// Appends one solution object. The keys and signs are fixed ASCII, so the object is
+/// written directly; only the numbers go through the JSON number formatter.
+fn push_solution(out: &mut Vec<u8>, s: &IkSolution) -> std::io::Result<()> {
+    out.extend_from_slice(b"{\"joints\":[");
+    for (i, v) in s.joints.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
         }
+        push_number(out, *v)?;
     }
-}
-
-/// Serialises a slice of solutions as a JSON array without collecting it.
-struct SolutionsJson<'a>(&'a [IkSolution]);
-
-impl serde::Serialize for SolutionsJson<'_> {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.collect_seq(self.0.iter().map(SolutionJson::from))
-    }
-}
-
-/// Serialises through `Display`.
-struct DisplayJson<T>(T);
-
-impl<T: core::fmt::Display> serde::Serialize for DisplayJson<T> {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        serializer.collect_str(&self.0)
-    }
-}
-
-#[derive(serde::Serialize)]
-struct IkJson<'a> {
-    solutions: SolutionsJson<'a>,
-    solver: &'static str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    reason: Option<DisplayJson<Unreachable>>,
+    let b = s.branch;
+    write!(
+        out,
+        "],\"branch\":{{\"shoulder\":\"{}\",\"wrist\":\"{}\",\"elbow\":\"{}\"}},\"residual\":",
+        sign_str(b.shoulder),
+        sign_str(b.wrist),
+        sign_str(b.elbow)
+    )?;
+    push_number(out, s.residual)?;
+    let f = s.singularity;
+    write!(
+        out,
+        ",\"singular\":{{\"wrist\":{},\"shoulder\":{},\"elbow\":{}}}}}",
+        f.wrist, f.shoulder, f.elbow
+    )
 }
 
 impl LineTask for IkTask {
@@ -277,12 +244,19 @@ impl LineTask for IkTask {
     }
 
     fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
-        let answer = IkJson {
-            solutions: SolutionsJson(self.solutions()),
-            solver: self.solver_name(),
-            reason: self.reason.map(DisplayJson),
-        };
-        serde_json::to_writer(out, &answer)?;
+        out.extend_from_slice(b"{\"solutions\":[");
+        for (i, s) in self.solutions().iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
+            push_solution(out, s)?;
+        }
+        write!(out, "],\"solver\":\"{}\"", self.solver_name())?;
+        if let Some(reason) = self.reason {
+            out.extend_from_slice(b",\"reason\":");
+            serde_json::to_writer(&mut *out, &reason.to_string())?;
+        }
+        out.push(b'}');
         Ok(())
     }
 

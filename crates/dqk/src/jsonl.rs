@@ -27,7 +27,7 @@ pub enum Format {
 ///
 /// The answer lives inside the task (so buffers are reused from line to line); the driver
 /// calls [`LineTask::answer_line`] and, when it succeeded, one of the `write_*` methods,
-/// which append to a reused byte buffer the driver then writes out in one piece. One-shot
+/// which append to a reused byte buffer the driver writes out in 64 KiB pieces. One-shot
 /// commands use the same methods, so both modes print the same objects.
 ///
 /// ```
@@ -135,7 +135,7 @@ pub fn run_lines<T: LineTask + ?Sized>(
 ) -> Result<RunSummary, CliError> {
     let mut summary = RunSummary::default();
     let mut line_in = Vec::with_capacity(256);
-    let mut line_out = Vec::with_capacity(1024);
+    let mut line_out = Vec::with_capacity(FLUSH_AT + 4096);
     if format == Format::Text {
         task.write_text_header(&mut line_out, true)
             .map_err(CliError::stdout)?;
@@ -174,13 +174,18 @@ pub fn run_lines<T: LineTask + ?Sized>(
                 write_error_line(&mut line_out, number, &message, format);
             }
         }
-        out.write_all(&line_out).map_err(CliError::stdout)?;
-        line_out.clear();
+        if line_out.len() >= FLUSH_AT {
+            out.write_all(&line_out).map_err(CliError::stdout)?;
+            line_out.clear();
+        }
     }
     out.write_all(&line_out).map_err(CliError::stdout)?;
     out.flush().map_err(CliError::stdout)?;
     Ok(summary)
 }
+
+/// Answers are collected in one buffer and written out when it holds this many bytes.
+const FLUSH_AT: usize = 1 << 16;
 
 fn trim_line_break(line: &[u8]) -> &[u8] {
     let line = line.strip_suffix(b"\n").unwrap_or(line);
