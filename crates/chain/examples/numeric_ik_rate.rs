@@ -6,7 +6,7 @@
 //! solver calls converged is re-checked with a fresh FK. Run in release:
 //!
 //! ```text
-//! cargo run --release -p chain --example numeric_ik_rate [COUNT]
+//! cargo run --release -p chain --example numeric_ik_rate [COUNT [MAX_ITERATIONS [MAX_RESTARTS [DAMPING]]]]
 //! ```
 
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -37,7 +37,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ur5.fk(&q)
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let ik = NumericIk::default();
+    let mut ik = NumericIk::default();
+    if let Some(arg) = std::env::args().nth(2) {
+        ik.max_iterations = arg.parse()?;
+    }
+    if let Some(arg) = std::env::args().nth(3) {
+        ik.max_restarts = arg.parse()?;
+    }
+    if let Some(arg) = std::env::args().nth(4) {
+        ik.damping = arg.parse()?;
+    }
     let mut out = [0.0; 6];
     let (mut solved, mut iterations, mut restarts, mut max_restarts) = (0usize, 0usize, 0usize, 0);
     let mut slowest = 0.0f64;
@@ -70,6 +79,37 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         1e6 * slowest,
         iterations as f64 / n,
         restarts as f64 / n,
+    );
+    first_attempt_statistics(&ur5, &targets, &ik)?;
+    Ok(())
+}
+
+/// How the first attempt alone (from the zero vector, no restarts, up to 200 iterations)
+/// fares on the same targets: failures, and successes by iterations needed.
+fn first_attempt_statistics(
+    ur5: &Chain,
+    targets: &[dq_core::UnitDualQuaternion],
+    ik: &NumericIk,
+) -> Result<(), chain::ChainError> {
+    let mut by_five = [0usize; 12];
+    let mut failed = 0;
+    let mut out = [0.0; 6];
+    let single = NumericIk {
+        max_restarts: 0,
+        max_iterations: 200,
+        ..*ik
+    };
+    for target in targets {
+        let report = single.solve(ur5, target, &[0.0; 6], &mut out)?;
+        if report.converged {
+            by_five[(report.iterations / 5).min(11)] += 1;
+        } else {
+            failed += 1;
+        }
+    }
+    println!(
+        "first attempt alone: {failed} failed (local minimum or stall); successes by \
+         iterations 0-4, 5-9, …, ≥55: {by_five:?}"
     );
     Ok(())
 }

@@ -13,9 +13,10 @@
 //! **Step.** With `J` the 6×n geometric Jacobian: for `n ≥ 6` solve `(J Jᵀ + λ I) y = e`
 //! and step `Δq = Jᵀ y`; for `n < 6` solve `(Jᵀ J + λ I) Δq = Jᵀ e`. Both are one 6×6
 //! Cholesky factorisation on the stack. A step that lowers `|e|²` is accepted and `λ`
-//! shrinks tenfold (to Gauss–Newton near the solution); otherwise it is rejected and `λ`
-//! grows tenfold. Every trial joint vector is clamped into the joint limits before it is
-//! evaluated, so no iterate — and no answer — leaves the limits.
+//! shrinks (to Gauss–Newton near the solution); otherwise it is rejected and `λ` grows.
+//! An attempt that stops making progress restarts from the next seed. Every trial joint
+//! vector is clamped into the joint limits before it is evaluated, so no iterate — and no
+//! answer — leaves the limits.
 //!
 //! **Success** means the final joint vector (the one written to `out`) has position error
 //! `≤ tolerance_position` and rotation error `≤ tolerance_rotation`, checked by a fresh
@@ -41,8 +42,26 @@ pub const NUMERIC_IK_MAX_DOF: usize = 32;
 /// `λ` never shrinks below this: keeps the 6×6 system positive definite in floating point
 /// while being negligible against `J Jᵀ` entries of any real arm (≥ 1e-6).
 const MIN_DAMPING: f64 = 1e-14;
-/// An attempt whose damping grows past this is stuck in a local minimum; restart.
-const MAX_DAMPING: f64 = 1e8;
+/// An attempt whose damping grows past this is stuck in a local minimum (the step is then
+/// below 1e-3 of the plain gradient step for any arm with `|J| ≈ 1`); restart.
+const MAX_DAMPING: f64 = 1e3;
+/// Damping factor after an accepted step (shrink) and after a rejected one (grow). Tuned
+/// on the UR5 benchmark of `examples/numeric_ik_rate.rs`: 0.3/10 needs fewer iterations than
+/// the textbook 0.1/10 (26.9 → 24.2 per solve) and reaches Gauss–Newton within a few steps.
+const DAMPING_SHRINK: f64 = 0.3;
+const DAMPING_GROW: f64 = 10.0;
+/// Stall test: every `STALL_WINDOW` steps the cost `|e|²` must have fallen below
+/// `STALL_RATIO` times its value at the previous check, or the attempt restarts. Near a
+/// solution the iteration converges quadratically, so this only ends attempts that creep
+/// toward a local minimum (it cut the UR5 benchmark from 24 to 19.5 iterations per solve).
+const STALL_WINDOW: usize = 10;
+const STALL_RATIO: f64 = 0.5;
+/// A failed attempt that ended with `|e|² <` this (errors below ≈ 3 mm / 3 mrad) was close:
+/// every other restart then starts near it, displaced in each joint by up to
+/// `KICK_FRACTION` of the joint's seed range (≈ 0.13 rad for a ±π joint). Without it, a
+/// target within 1e-4 rad of a wrist singularity fails about once in 10⁵ UR5 poses.
+const NEAR_COST: f64 = 1e-5;
+const KICK_FRACTION: f64 = 0.02;
 /// Range of random seeds for a joint without (finite) limits: revolute joints draw from
 /// `[−π, π]`, prismatic ones from `[−UNBOUNDED_PRISMATIC_RANGE, +…]` metres.
 const UNBOUNDED_PRISMATIC_RANGE: f64 = 1.0;
@@ -139,7 +158,7 @@ pub struct NumericIk {
     /// initial vector ⇒ the same answer. Default 0.
     pub seed: u64,
     /// Initial damping `λ` of every attempt (added to the diagonal of the 6×6 system, in
-    /// m² ≈ rad² units). Default `1e-2`.
+    /// m² ≈ rad² units). Default `1e-3`.
     pub damping: f64,
 }
 
@@ -151,7 +170,7 @@ impl Default for NumericIk {
             max_iterations: 50,
             max_restarts: 50,
             seed: 0,
-            damping: 1e-2,
+            damping: 1e-3,
         }
     }
 }
@@ -317,6 +336,15 @@ impl NumericIk {
                         self.middle_of_range(chain, i)
                     };
                 }
+            } else if attempt % 2 == 1 && best_cost < NEAR_COST {
+                // Close but stuck: typically a target next to a singularity, where the
+                // iterates settle onto the singular configuration itself. Restart from a
+                // small random displacement of the best vector, off the singularity.
+                for (i, (slot, &best)) in q.iter_mut().zip(out.iter()).enumerate() {
+                    let (lower, upper) = Self::seed_range(chain, i);
+                    let kick = KICK_FRACTION * (upper - lower);
+                    *slot = clamp_to_limits(chain, i, best + rng.uniform(-kick, kick));
+                }
             } else {
                 for (i, slot) in q.iter_mut().enumerate() {
                     *slot = Self::random_in_range(chain, i, &mut rng);
@@ -407,10 +435,17 @@ impl NumericIk {
         );
         let mut lambda = self.damping.abs().max(MIN_DAMPING);
         let mut used = 0;
+        let mut checked_cost = error.cost();
         while used < self.max_iterations && !self.meets_tolerance(&error) {
+            if used > 0 && used % STALL_WINDOW == 0 {
+                if error.cost() > STALL_RATIO * checked_cost {
+                    break;
+                }
+                checked_cost = error.cost();
+            }
             used += 1;
             let Some(step) = Self::damped_step(&scratch.jacobian[..n], &error.e, lambda) else {
-                lambda *= 10.0;
+                lambda *= DAMPING_GROW;
                 if lambda > MAX_DAMPING {
                     break;
                 }
@@ -430,9 +465,9 @@ impl NumericIk {
                 error = trial_error;
                 core::mem::swap(&mut scratch.q, &mut scratch.trial);
                 core::mem::swap(&mut scratch.jacobian, &mut scratch.jacobian_trial);
-                lambda = (lambda * 0.1).max(MIN_DAMPING);
+                lambda = (lambda * DAMPING_SHRINK).max(MIN_DAMPING);
             } else {
-                lambda *= 10.0;
+                lambda *= DAMPING_GROW;
                 if lambda > MAX_DAMPING {
                     break;
                 }

@@ -194,6 +194,29 @@ fn starting_at_the_answer_takes_no_step() {
 }
 
 #[test]
+fn reaches_a_pose_next_to_the_wrist_singularity() {
+    // q5 is 3.5e-5 rad from π (sin q5 ≈ 0): every attempt first settles onto the singular
+    // configuration itself with errors ≈ 1e-6; the solver must still get to 1e-10
+    // (found by proptest; it needs the restarts near the best vector).
+    let chain = ur5();
+    let q = [
+        -0.13954133907220445,
+        -0.18664168740774523,
+        0.5361388253413635,
+        -2.9884326662091807,
+        3.141557111076051,
+        -0.9631355107015329,
+    ];
+    let target = chain.fk(&q).unwrap();
+    let ik = NumericIk {
+        seed: 8456945008007,
+        ..NumericIk::default()
+    };
+    let (report, _) = solve_checked(&ik, &chain, &target, &[0.0; 6]);
+    assert!(report.converged, "{report:?}");
+}
+
+#[test]
 fn unreachable_pose_is_reported_as_failure() {
     let chain = ur5();
     let far = UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [5.0, 0.0, 0.0]);
