@@ -6,9 +6,10 @@ use clap::{Args, Parser, Subcommand};
 
 use crate::error::CliError;
 use crate::fk::FkTask;
-use crate::ik::{IkOptions, IkTask};
+use crate::ik::{IkOptions, IkTask, NumericTask};
 use crate::jsonl::{self, Format, LineTask};
-use crate::pose::{expect_len, parse_numbers, parse_pose, parse_pose_ur};
+use crate::pose::{parse_numbers, parse_pose, parse_pose_ur};
+use ur_analytic::UrSolver;
 
 /// `dqk`: forward and inverse kinematics of robot arms, with dual quaternions.
 #[derive(Debug, Parser)]
@@ -22,7 +23,8 @@ struct Cli {
 enum Command {
     /// Forward kinematics: joint values → tool pose {"translation":[x,y,z],"rotation":[w,x,y,z]}.
     Fk(FkArgs),
-    /// Inverse kinematics: tool pose → every joint solution (UR closed form).
+    /// Inverse kinematics: tool pose → every joint solution (UR closed form; a numerical
+    /// solver for other arms).
     Ik(IkArgs),
 }
 
@@ -194,13 +196,7 @@ fn run_ik(
     stderr: &mut dyn Write,
 ) -> Result<u8, CliError> {
     let seed = match &args.seed {
-        Some(text) => {
-            let v = parse_numbers(text, "--seed").map_err(CliError::Usage)?;
-            expect_len(&v, 6, "--seed").map_err(CliError::Usage)?;
-            let mut seed = [0.0; 6];
-            seed.copy_from_slice(&v);
-            Some(seed)
-        }
+        Some(text) => Some(parse_numbers(text, "--seed").map_err(CliError::Usage)?),
         None => None,
     };
     // Validate the pose before the (slower) robot, so typos answer at once.
@@ -216,22 +212,42 @@ fn run_ik(
         all_turns: args.all_turns,
         ur_input: args.ur,
     };
-    let mut task = IkTask::new(&chain, options)
-        .map_err(|e| CliError::Usage(format!("--robot {}: {e}", args.robot.robot)))?;
     let format = format_of(args.text);
-    if let Some(pose) = one_shot {
-        task.solve(&pose);
-        jsonl::write_one(&task, stdout, format)?;
-        return Ok(0);
+    let usage = |e: String| CliError::Usage(format!("--robot {}: {e}", args.robot.robot));
+    match UrSolver::from_chain(&chain) {
+        Ok(_) => {
+            let mut task = IkTask::new(&chain, options).map_err(usage)?;
+            if let Some(pose) = one_shot {
+                task.solve(&pose);
+                jsonl::write_one(&task, stdout, format)?;
+                return Ok(0);
+            }
+            run_input(
+                &mut task,
+                args.input.as_deref(),
+                stdin,
+                stdout,
+                stderr,
+                format,
+            )
+        }
+        Err(_) => {
+            let mut task = NumericTask::new(chain, options).map_err(usage)?;
+            if let Some(pose) = one_shot {
+                task.solve(&pose).map_err(CliError::Failed)?;
+                jsonl::write_one(&task, stdout, format)?;
+                return Ok(0);
+            }
+            run_input(
+                &mut task,
+                args.input.as_deref(),
+                stdin,
+                stdout,
+                stderr,
+                format,
+            )
+        }
     }
-    run_input(
-        &mut task,
-        args.input.as_deref(),
-        stdin,
-        stdout,
-        stderr,
-        format,
-    )
 }
 
 /// The `--input FILE|-` mode shared by every subcommand.

@@ -8,9 +8,7 @@ use ur_analytic::{IkSolution, IkSolutions, Sign, SolvePath, Unreachable, UrSolve
 
 use crate::fk::{write_columns, write_titles};
 use crate::jsonl::LineTask;
-use crate::pose::{
-    QuaternionPoseLine, UrPoseLine, pose_from_quaternion, pose_from_rotation_vector,
-};
+use crate::pose::{expect_len, parse_pose_line};
 
 /// What an `ik` run asks for besides the pose.
 ///
@@ -18,11 +16,12 @@ use crate::pose::{
 /// let o = dqk::ik::IkOptions::default();
 /// assert!(o.seed.is_none() && !o.nearest && !o.all_turns && !o.ur_input);
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct IkOptions {
-    /// `--seed`: sort the solutions by joint distance to it, and take θ6 from it at wrist
-    /// singularities.
-    pub seed: Option<[f64; 6]>,
+    /// `--seed`: for the closed form (six values) sort the solutions by joint distance to
+    /// it and take θ6 from it at wrist singularities; for the numerical solver (one value
+    /// per joint) the starting point.
+    pub seed: Option<Vec<f64>>,
     /// `--nearest`: answer only the solution nearest the seed (zeros without a seed), each
     /// joint at its 2π variant within the limits nearest the seed.
     pub nearest: bool,
@@ -48,6 +47,7 @@ pub struct IkOptions {
 pub struct IkTask {
     solver: UrSolver,
     options: IkOptions,
+    seed: Option<[f64; 6]>,
     /// The answer when it is at most eight solutions (no heap).
     closed: IkSolutions,
     /// The answer with `--all-turns`.
@@ -60,25 +60,39 @@ impl IkTask {
     ///
     /// # Errors
     /// A message saying why no closed form applies (the recognition's reason), when the
-    /// chain is not a UR-type arm; no generic numerical solver is available yet.
+    /// chain is not a UR-type arm (use [`NumericTask`] then), or that `--seed` does not
+    /// have six values.
     ///
     /// ```
     /// use dqk::ik::{IkOptions, IkTask};
     /// let wrist = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
     /// let err = IkTask::new(&wrist, IkOptions::default()).unwrap_err();
     /// assert!(err.contains("has 5 moving joints"));
+    /// let seeded = IkOptions { seed: Some(vec![0.0; 5]), ..IkOptions::default() };
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// assert!(IkTask::new(&chain, seeded).unwrap_err().contains("expected 6 values"));
     /// ```
     pub fn new(chain: &Chain, options: IkOptions) -> Result<Self, String> {
         let solver = UrSolver::from_chain(chain).map_err(|e| {
             format!(
-                "no closed-form IK applies to {} -> {}: {e} (and no numerical solver is available)",
+                "no closed-form IK applies to {} -> {}: {e}",
                 chain.base_link(),
                 chain.tip_link()
             )
         })?;
+        let seed = match &options.seed {
+            Some(values) => {
+                expect_len(values, 6, "--seed")?;
+                let mut seed = [0.0; 6];
+                seed.copy_from_slice(values);
+                Some(seed)
+            }
+            None => None,
+        };
         Ok(Self {
             solver,
             options,
+            seed,
             closed: IkSolutions::new(),
             turns: Vec::new(),
             reason: None,
@@ -114,8 +128,8 @@ impl IkTask {
     /// assert!(task.solutions().is_empty() && task.reason().is_some());
     /// ```
     pub fn solve(&mut self, pose: &UnitDualQuaternion) {
-        let options = self.options;
-        let seed = options.seed.unwrap_or([0.0; 6]);
+        let options = &self.options;
+        let seed = self.seed.unwrap_or([0.0; 6]);
         self.turns.clear();
         if options.nearest {
             self.closed = match self.solver.nearest(pose, &seed, &[1.0; 6]) {
@@ -128,14 +142,14 @@ impl IkTask {
                 None => self.solver.solve_seeded(pose, &seed),
             };
         } else {
-            self.closed = match options.seed {
+            self.closed = match self.seed {
                 Some(seed) => self.solver.solve_seeded(pose, &seed),
                 None => self.solver.solve(pose),
             };
             if options.all_turns {
                 self.turns = self.solver.all_turns(&self.closed);
             }
-            if let Some(seed) = options.seed {
+            if let Some(seed) = self.seed {
                 let by_distance = |a: &IkSolution, b: &IkSolution| {
                     distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
                 };
@@ -230,15 +244,7 @@ fn push_solution(out: &mut Vec<u8>, s: &IkSolution) -> std::io::Result<()> {
 
 impl LineTask for IkTask {
     fn answer_line(&mut self, line: &str) -> Result<(), String> {
-        let pose = if self.options.ur_input {
-            let parsed: UrPoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
-            let [x, y, z, rx, ry, rz] = parsed.pose_ur;
-            pose_from_rotation_vector([x, y, z], [rx, ry, rz])?
-        } else {
-            let parsed: QuaternionPoseLine =
-                serde_json::from_str(line).map_err(|e| e.to_string())?;
-            pose_from_quaternion(parsed.translation, parsed.rotation)?
-        };
+        let pose = parse_pose_line(line, self.options.ur_input)?;
         self.solve(&pose);
         Ok(())
     }
@@ -307,5 +313,177 @@ impl LineTask for IkTask {
             writeln!(out)?;
         }
         Ok(())
+    }
+}
+
+/// Inverse kinematics of any chain with the chain crate's generic numerical solver
+/// ([`chain::NumericIk`], damped least squares with restarts): one solution per pose, or
+/// none with the errors it reached. Used when no closed form applies.
+///
+/// ```
+/// use dqk::ik::{IkOptions, NumericTask};
+/// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap(); // 5 joints
+/// let target = arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5]).unwrap();
+/// let mut task = NumericTask::new(arm, IkOptions::default()).unwrap();
+/// task.solve(&target).unwrap();
+/// assert!(task.joints().is_some_and(|q| q.len() == 5));
+/// ```
+#[derive(Clone, Debug)]
+pub struct NumericTask {
+    chain: Chain,
+    solver: chain::NumericIk,
+    ur_input: bool,
+    initial: Vec<f64>,
+    joints: Vec<f64>,
+    report: Option<chain::NumericIkReport>,
+}
+
+impl NumericTask {
+    /// A numerical task for `chain`; `--seed` (one value per joint) is the starting point,
+    /// else the zero vector (clamped into the limits by the solver).
+    ///
+    /// # Errors
+    /// A message when the seed has the wrong length, when `--all-turns` is asked (it needs
+    /// the closed form), or when the chain has more joints than the solver handles.
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, NumericTask};
+    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
+    /// let turns = IkOptions { all_turns: true, ..IkOptions::default() };
+    /// assert!(NumericTask::new(arm, turns).unwrap_err().contains("--all-turns"));
+    /// ```
+    pub fn new(chain: Chain, options: IkOptions) -> Result<Self, String> {
+        let n = chain.dof();
+        if options.all_turns {
+            return Err("--all-turns needs the closed-form solver (a UR-type arm)".to_owned());
+        }
+        if n > chain::NUMERIC_IK_MAX_DOF {
+            return Err(format!(
+                "the chain has {n} moving joints; the numerical solver handles at most {}",
+                chain::NUMERIC_IK_MAX_DOF
+            ));
+        }
+        let initial = match options.seed {
+            Some(seed) => {
+                expect_len(&seed, n, "--seed")?;
+                seed
+            }
+            None => vec![0.0; n],
+        };
+        Ok(Self {
+            chain,
+            solver: chain::NumericIk::default(),
+            ur_input: options.ur_input,
+            joints: vec![0.0; n],
+            initial,
+            report: None,
+        })
+    }
+
+    /// Solves `pose` from the starting point.
+    ///
+    /// # Errors
+    /// The chain crate's error (it cannot occur for a task built by [`NumericTask::new`]).
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, NumericTask};
+    /// use dq_core::{Quaternion, UnitDualQuaternion};
+    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
+    /// let mut task = NumericTask::new(arm, IkOptions::default()).unwrap();
+    /// task.solve(&UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [9.0, 0.0, 0.0])).unwrap();
+    /// assert!(task.joints().is_none());
+    /// ```
+    pub fn solve(&mut self, pose: &UnitDualQuaternion) -> Result<(), String> {
+        self.report = None;
+        let report = self
+            .solver
+            .solve(&self.chain, pose, &self.initial, &mut self.joints)
+            .map_err(|e| e.to_string())?;
+        self.report = Some(report);
+        Ok(())
+    }
+
+    /// The solution of the last [`NumericTask::solve`], when it converged.
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, NumericTask};
+    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
+    /// assert!(NumericTask::new(arm, IkOptions::default()).unwrap().joints().is_none());
+    /// ```
+    #[must_use]
+    pub fn joints(&self) -> Option<&[f64]> {
+        self.report
+            .filter(|r| r.converged)
+            .map(|_| self.joints.as_slice())
+    }
+
+    fn residual(&self) -> f64 {
+        self.report
+            .map_or(f64::NAN, |r| r.position_error.max(r.rotation_error))
+    }
+
+    fn reason(&self) -> String {
+        self.report.map_or_else(String::new, |r| {
+            format!(
+                "the numerical solver did not converge after {} restarts (best position error {:e} m, rotation error {:e} rad)",
+                r.restarts, r.position_error, r.rotation_error
+            )
+        })
+    }
+}
+
+impl LineTask for NumericTask {
+    fn answer_line(&mut self, line: &str) -> Result<(), String> {
+        let pose = parse_pose_line(line, self.ur_input)?;
+        self.solve(&pose)
+    }
+
+    fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
+        out.extend_from_slice(b"{\"solutions\":[");
+        if let Some(joints) = self.joints() {
+            out.extend_from_slice(b"{\"joints\":[");
+            for (i, v) in joints.iter().enumerate() {
+                if i > 0 {
+                    out.push(b',');
+                }
+                push_number(out, *v)?;
+            }
+            out.extend_from_slice(b"],\"residual\":");
+            push_number(out, self.residual())?;
+            out.push(b'}');
+        }
+        out.extend_from_slice(b"],\"solver\":\"numeric\"");
+        if self.joints().is_none() {
+            out.extend_from_slice(b",\"reason\":");
+            serde_json::to_writer(&mut *out, &self.reason())?;
+        }
+        out.push(b'}');
+        Ok(())
+    }
+
+    fn write_text_header(&self, out: &mut Vec<u8>, with_line: bool) -> std::io::Result<()> {
+        writeln!(out, "# ik, solver numeric (radians / metres)")?;
+        if with_line {
+            write!(out, "{:>8}", "line")?;
+        }
+        write!(out, "{:>6}", "sol")?;
+        for i in 1..=self.chain.dof() {
+            write_titles(out, &[&format!("q{i}")])?;
+        }
+        writeln!(out, " {:>9}", "residual")
+    }
+
+    fn write_text(&self, out: &mut Vec<u8>, line: Option<usize>) -> std::io::Result<()> {
+        if let Some(n) = line {
+            write!(out, "{n:>8}")?;
+        }
+        match self.joints() {
+            Some(joints) => {
+                write!(out, "{:>6}", 1)?;
+                write_columns(out, joints)?;
+                writeln!(out, " {:>9.1e}", self.residual())
+            }
+            None => writeln!(out, "{:>6} no solution: {}", "-", self.reason()),
+        }
     }
 }

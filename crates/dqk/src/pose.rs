@@ -177,6 +177,19 @@ pub fn parse_pose_ur(text: &str) -> Result<UnitDualQuaternion, String> {
     }
 }
 
+/// The pose of an `ik` input line: `{"translation":[x,y,z],"rotation":[w,x,y,z]}`, or with
+/// `ur_input` `{"pose_ur":[x,y,z,rx,ry,rz]}` (other keys ignored either way).
+pub(crate) fn parse_pose_line(line: &str, ur_input: bool) -> Result<UnitDualQuaternion, String> {
+    if ur_input {
+        let parsed: UrPoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
+        let [x, y, z, rx, ry, rz] = parsed.pose_ur;
+        pose_from_rotation_vector([x, y, z], [rx, ry, rz])
+    } else {
+        let parsed: QuaternionPoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
+        pose_from_quaternion(parsed.translation, parsed.rotation)
+    }
+}
+
 /// An input line `{"translation":[x,y,z],"rotation":[w,x,y,z]}` (other keys ignored).
 #[derive(serde::Deserialize)]
 pub(crate) struct QuaternionPoseLine {

@@ -331,15 +331,16 @@ const PLANAR_URDF: &str = r#"<robot name="planar">
     <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
 </robot>"#;
 
-fn planar_file() -> std::path::PathBuf {
-    let path = std::env::temp_dir().join(format!("dqk-planar-{}.urdf", std::process::id()));
+/// Writes the planar URDF to a temporary file of its own per test (tests run in parallel).
+fn planar_file(test: &str) -> std::path::PathBuf {
+    let path = std::env::temp_dir().join(format!("dqk-planar-{}-{test}.urdf", std::process::id()));
     std::fs::write(&path, PLANAR_URDF).expect("temp file");
     path
 }
 
 #[test]
-fn any_urdf_runs_fk_root_to_leaf_but_ik_needs_a_ur_arm() {
-    let path = planar_file();
+fn any_urdf_runs_fk_root_to_leaf_and_ik_numerically() {
+    let path = planar_file("fk-ik");
     let path = path.to_string_lossy();
     let fk = dqk(
         &["fk", "--robot", &path, "--joints", "1.5707963267948966,0"],
@@ -348,12 +349,102 @@ fn any_urdf_runs_fk_root_to_leaf_but_ik_needs_a_ur_arm() {
     assert_eq!(fk.code, 0, "{}", fk.stderr);
     let t = numbers(&fk.json()["translation"]);
     assert!(max_diff(&t, &[0.0, 1.0, 0.0]) < 1e-15, "{t:?}");
-    let ik = dqk(&["ik", "--robot", &path, "--pose", "0,1,0,1,0,0,0"], "");
-    assert_eq!(ik.code, 2);
+
+    let joints = [0.4, 0.7];
+    let target = dqk(&["fk", "--robot", &path, "--joints", &csv(&joints)], "");
+    let ik = dqk(&["ik", "--robot", &path, "--input", "-"], &target.stdout);
+    assert_eq!(ik.code, 0, "{}", ik.stderr);
+    let answer = &ik.json_lines()[0];
+    assert_eq!(answer["solver"], "numeric");
+    let found = solutions(answer);
+    assert_eq!(found.len(), 1, "{answer}");
+    // Reproduce the target pose through fk (the solution need not equal the input joints).
+    let back = dqk(&["fk", "--robot", &path, "--joints", &csv(&found[0])], "");
     assert!(
-        ik.stderr.contains("no closed-form IK applies"),
-        "{}",
-        ik.stderr
+        max_diff(
+            &numbers(&back.json()["translation"]),
+            &numbers(&target.json()["translation"])
+        ) < 1e-9
     );
-    assert!(ik.stderr.contains("2 moving joints"), "{}", ik.stderr);
+    assert!(
+        max_diff(
+            &numbers(&back.json()["rotation"]),
+            &numbers(&target.json()["rotation"])
+        ) < 1e-9
+    );
+}
+
+#[test]
+fn numeric_solver_answers_unreachable_with_a_reason_and_rejects_all_turns() {
+    let path = planar_file("unreachable");
+    let path = path.to_string_lossy();
+    let far = dqk(&["ik", "--robot", &path, "--pose", "0,5,0,1,0,0,0"], "");
+    assert_eq!(far.code, 0, "{}", far.stderr);
+    let v = far.json();
+    assert_eq!(solutions(&v).len(), 0);
+    assert!(
+        v["reason"]
+            .as_str()
+            .unwrap_or("")
+            .contains("did not converge"),
+        "{v}"
+    );
+    let turns = dqk(
+        &[
+            "ik",
+            "--robot",
+            &path,
+            "--pose",
+            "0,1,0,1,0,0,0",
+            "--all-turns",
+        ],
+        "",
+    );
+    assert_eq!(turns.code, 2);
+    assert!(
+        turns.stderr.contains("--all-turns needs the closed-form"),
+        "{}",
+        turns.stderr
+    );
+    let seed = dqk(
+        &[
+            "ik",
+            "--robot",
+            &path,
+            "--pose",
+            "0,1,0,1,0,0,0",
+            "--seed",
+            "0,0,0",
+        ],
+        "",
+    );
+    assert_eq!(seed.code, 2);
+    assert!(
+        seed.stderr.contains("--seed: expected 2 values, got 3"),
+        "{}",
+        seed.stderr
+    );
+}
+
+#[test]
+fn five_joint_ur_chain_is_solved_numerically() {
+    let joints = [0.1, -1.2, 1.3, -0.4, 0.5];
+    let args = ["--robot", "ur5", "--tip", "wrist_2_link"];
+    let fk = dqk(
+        &[&["fk"], &args[..], &["--joints", &csv(&joints)]].concat(),
+        "",
+    );
+    let ik = dqk(
+        &[
+            &["ik"],
+            &args[..],
+            &["--input", "-", "--seed", &csv(&joints)],
+        ]
+        .concat(),
+        &fk.stdout,
+    );
+    assert_eq!(ik.code, 0, "{}", ik.stderr);
+    let found = solutions(&ik.json_lines()[0]);
+    assert_eq!(found.len(), 1);
+    assert!(max_diff(&found[0], &joints) < 1e-9, "{found:?}");
 }
