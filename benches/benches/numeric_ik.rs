@@ -1,0 +1,51 @@
+//! The generic numerical IK of `chain` on the UR5: one solve of a random reachable pose
+//! (`fk` of a joint vector uniform in `[−π, π]⁶`) from the zero vector, default settings
+//! (tolerance 1e-10 m / 1e-10 rad, restart seed 0). Inputs cycle over 1024 precomputed
+//! targets drawn with `chain::SplitMix64` (seed 1).
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::hint::black_box;
+
+use chain::{Chain, DhConvention, DhJoint, NumericIk, SplitMix64};
+use criterion::{Criterion, criterion_group, criterion_main};
+
+/// UR5 from UR's published standard DH table (DESIGN.md §4).
+fn ur5() -> Chain {
+    Chain::from_dh(
+        DhConvention::Standard,
+        &[
+            DhJoint::revolute(0.089159, 0.0, FRAC_PI_2, 0.0),
+            DhJoint::revolute(0.0, -0.425, 0.0, 0.0),
+            DhJoint::revolute(0.0, -0.39225, 0.0, 0.0),
+            DhJoint::revolute(0.10915, 0.0, FRAC_PI_2, 0.0),
+            DhJoint::revolute(0.09465, 0.0, -FRAC_PI_2, 0.0),
+            DhJoint::revolute(0.0823, 0.0, 0.0, 0.0),
+        ],
+    )
+    .expect("the UR5 DH table is valid")
+}
+
+fn bench_numeric_ik(c: &mut Criterion) {
+    let arm = ur5();
+    let mut rng = SplitMix64::new(1);
+    let targets: Vec<_> = (0..1024)
+        .map(|_| {
+            let q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-PI, PI));
+            arm.fk(&q).expect("six joint values")
+        })
+        .collect();
+    let ik = NumericIk::default();
+    let mut out = [0.0; 6];
+    let mut i = 0usize;
+    let mut group = c.benchmark_group("ik");
+    group.bench_function("numeric_ur5", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            ik.solve(&arm, black_box(&targets[i]), &[0.0; 6], &mut out)
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_numeric_ik);
+criterion_main!(benches);
