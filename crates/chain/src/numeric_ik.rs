@@ -2,27 +2,7 @@
 //! adaptive (Levenberg–Marquardt) damping, joint limits enforced by projection, and
 //! restarts from deterministic pseudo-random seeds.
 //!
-//! **Error.** The pose error of a joint vector `q` with tip pose `x(q)` against the target
-//! `x*` is the 6-vector `e = [p* − p(q); ρ]` in the base frame: the position difference
-//! and the rotation vector `ρ` (axis × angle, angle in `[0, π]`) of `R* R(q)ᵀ`, taken from
-//! the quaternion `q*_r · q_r(q)⁻¹` with its sign chosen so the angle is the short way
-//! round. Its derivative is the geometric Jacobian [`Chain::jacobian`] (exactly for the
-//! position rows, up to `O(|ρ|)` for the rotation rows), so the iteration converges
-//! quadratically near a solution.
-//!
-//! **Step.** With `J` the 6×n geometric Jacobian: for `n ≥ 6` solve `(J Jᵀ + λ I) y = e`
-//! and step `Δq = Jᵀ y`; for `n < 6` solve `(Jᵀ J + λ I) Δq = Jᵀ e`. Both are one 6×6
-//! Cholesky factorisation on the stack. A step that lowers `|e|²` is accepted and `λ`
-//! shrinks (to Gauss–Newton near the solution); otherwise it is rejected and `λ` grows.
-//! An attempt that stops making progress restarts from the next seed. Every trial joint
-//! vector is clamped into the joint limits before it is evaluated, so no iterate — and no
-//! answer — leaves the limits.
-//!
-//! **Success** means the final joint vector (the one written to `out`) has position error
-//! `≤ tolerance_position` and rotation error `≤ tolerance_rotation`, checked by a fresh
-//! [`Chain::fk`]; otherwise the report says `converged: false` and `out` holds the best
-//! joint vector found. Nothing allocates: per-joint scratch is fixed-size stack arrays of
-//! [`NUMERIC_IK_MAX_DOF`] entries.
+//! The method is described on [`NumericIk`].
 
 use core::f64::consts::{PI, TAU};
 
@@ -133,8 +113,31 @@ impl SplitMix64 {
     }
 }
 
-/// Settings of the generic numerical IK solver (see the [module docs](self) for the
-/// method). Build with `NumericIk::default()` and override fields as needed.
+/// Settings of the generic numerical IK solver, which works on any chain (the fallback
+/// when an arm has no closed form). Build with `NumericIk::default()` and override fields
+/// as needed; solve with [`NumericIk::solve`].
+///
+/// **Error.** The pose error of a joint vector `q` with tip pose `x(q)` against the target
+/// `x*` is the 6-vector `e = [p* − p(q); ρ]` in the base frame: the position difference
+/// and the rotation vector `ρ` (axis × angle, angle in `[0, π]`) of `R* R(q)ᵀ`, taken from
+/// the quaternion `q*_r · q_r(q)⁻¹` with its sign chosen so the angle is the short way
+/// round. Its derivative is the geometric Jacobian [`Chain::jacobian`] (exactly for the
+/// position rows, up to `O(|ρ|)` for the rotation rows), so the iteration converges
+/// quadratically near a solution.
+///
+/// **Step.** With `J` the 6×n geometric Jacobian: for `n ≥ 6` solve `(J Jᵀ + λ I) y = e`
+/// and step `Δq = Jᵀ y`; for `n < 6` solve `(Jᵀ J + λ I) Δq = Jᵀ e`. Both are one 6×6
+/// Cholesky factorisation on the stack. A step that lowers `|e|²` is accepted and `λ`
+/// shrinks (to Gauss–Newton near the solution); otherwise it is rejected and `λ` grows.
+/// An attempt that stops making progress restarts from the next seed. Every trial joint
+/// vector is clamped into the joint limits before it is evaluated, so no iterate — and no
+/// answer — leaves the limits.
+///
+/// **Success** means the final joint vector (the one written to `out`) has position error
+/// `≤ tolerance_position` and rotation error `≤ tolerance_rotation`, checked by a fresh
+/// [`Chain::fk`]; otherwise the report says `converged: false` and `out` holds the best
+/// joint vector found. Nothing allocates: per-joint scratch is fixed-size stack arrays of
+/// [`NUMERIC_IK_MAX_DOF`] entries.
 ///
 /// ```
 /// use chain::NumericIk;
