@@ -239,12 +239,50 @@ impl PoseError {
     }
 }
 
-/// The per-joint scratch of one solve, on the stack.
+/// The per-joint scratch of one solve, on the stack: two joint vectors with their
+/// Jacobians, the current iterate and the trial step, swapped by index (not by copy) when a
+/// step is accepted.
 struct Scratch {
-    q: [f64; NUMERIC_IK_MAX_DOF],
-    trial: [f64; NUMERIC_IK_MAX_DOF],
-    jacobian: [[f64; 6]; NUMERIC_IK_MAX_DOF],
-    jacobian_trial: [[f64; 6]; NUMERIC_IK_MAX_DOF],
+    q: [[f64; NUMERIC_IK_MAX_DOF]; 2],
+    jacobian: [[[f64; 6]; NUMERIC_IK_MAX_DOF]; 2],
+    current: usize,
+}
+
+impl Scratch {
+    fn new() -> Self {
+        Self {
+            q: [[0.0; NUMERIC_IK_MAX_DOF]; 2],
+            jacobian: [[[0.0; 6]; NUMERIC_IK_MAX_DOF]; 2],
+            current: 0,
+        }
+    }
+
+    /// The current joint vector.
+    #[inline]
+    fn current_mut(&mut self) -> &mut [f64; NUMERIC_IK_MAX_DOF] {
+        &mut self.q[self.current & 1]
+    }
+
+    /// The current joint vector and Jacobian, and the trial ones, in that order.
+    #[inline]
+    #[allow(clippy::type_complexity)]
+    fn split(
+        &mut self,
+    ) -> (
+        (&[f64; NUMERIC_IK_MAX_DOF], &[[f64; 6]; NUMERIC_IK_MAX_DOF]),
+        (
+            &mut [f64; NUMERIC_IK_MAX_DOF],
+            &mut [[f64; 6]; NUMERIC_IK_MAX_DOF],
+        ),
+    ) {
+        let [q0, q1] = &mut self.q;
+        let [j0, j1] = &mut self.jacobian;
+        if self.current & 1 == 0 {
+            ((q0, j0), (q1, j1))
+        } else {
+            ((q1, j1), (q0, j0))
+        }
+    }
 }
 
 /// `x` clamped into the joint's limits (unchanged without limits).
@@ -318,19 +356,14 @@ impl NumericIk {
                 return Err(ChainError::JointCount { expected: n, found });
             }
         }
-        let mut scratch = Scratch {
-            q: [0.0; NUMERIC_IK_MAX_DOF],
-            trial: [0.0; NUMERIC_IK_MAX_DOF],
-            jacobian: [[0.0; 6]; NUMERIC_IK_MAX_DOF],
-            jacobian_trial: [[0.0; 6]; NUMERIC_IK_MAX_DOF],
-        };
+        let mut scratch = Scratch::new();
         let mut rng = SplitMix64::new(self.seed);
         let mut best_cost = f64::INFINITY;
         let mut iterations = 0;
         let mut restarts = 0;
         for attempt in 0..=self.max_restarts {
             restarts = attempt;
-            let q = &mut scratch.q[..n];
+            let q = &mut scratch.current_mut()[..n];
             if attempt == 0 {
                 for (i, (slot, &x)) in q.iter_mut().zip(initial).enumerate() {
                     *slot = if x.is_finite() {
@@ -358,7 +391,7 @@ impl NumericIk {
             let cost = error.cost();
             if cost < best_cost || attempt == 0 {
                 best_cost = cost;
-                out.copy_from_slice(&scratch.q[..n]);
+                out.copy_from_slice(&scratch.current_mut()[..n]);
             }
             if self.meets_tolerance(&error) {
                 break;
@@ -423,8 +456,8 @@ impl NumericIk {
         clamp_to_limits(chain, i, rng.uniform(lower, upper))
     }
 
-    /// One Levenberg–Marquardt descent from `scratch.q`; leaves the last accepted iterate
-    /// in `scratch.q` and returns its error and the number of trial steps taken.
+    /// One Levenberg–Marquardt descent from the current vector of `scratch`; leaves the
+    /// last accepted iterate current and returns its error and the number of trial steps.
     fn descend(
         &self,
         chain: &Chain,
@@ -432,10 +465,12 @@ impl NumericIk {
         scratch: &mut Scratch,
     ) -> Result<(PoseError, usize), ChainError> {
         let n = chain.dof();
-        let mut error = PoseError::between(
-            chain.jacobian(&scratch.q[..n], &mut scratch.jacobian[..n])?,
-            target,
-        );
+        let current = scratch.current & 1;
+        let reached = chain.jacobian(
+            &scratch.q[current][..n],
+            &mut scratch.jacobian[current][..n],
+        )?;
+        let mut error = PoseError::between(reached, target);
         let mut lambda = self.damping.abs().max(MIN_DAMPING);
         let mut used = 0;
         let mut checked_cost = error.cost();
@@ -447,27 +482,27 @@ impl NumericIk {
                 checked_cost = error.cost();
             }
             used += 1;
-            let Some(step) = Self::damped_step(&scratch.jacobian[..n], &error.e, lambda) else {
+            let ((q, jacobian), (trial, trial_jacobian)) = scratch.split();
+            let Some(step) = Self::damped_step(&jacobian[..n], &error.e, lambda) else {
                 lambda *= DAMPING_GROW;
                 if lambda > MAX_DAMPING {
                     break;
                 }
                 continue;
             };
-            for (i, ((t, &q), &dq)) in scratch.trial[..n]
+            for (i, ((t, &qi), &dq)) in trial[..n]
                 .iter_mut()
-                .zip(&scratch.q[..n])
+                .zip(&q[..n])
                 .zip(&step[..n])
                 .enumerate()
             {
-                *t = clamp_to_limits(chain, i, q + dq);
+                *t = clamp_to_limits(chain, i, qi + dq);
             }
-            let reached = chain.jacobian(&scratch.trial[..n], &mut scratch.jacobian_trial[..n])?;
+            let reached = chain.jacobian(&trial[..n], &mut trial_jacobian[..n])?;
             let trial_error = PoseError::between(reached, target);
             if trial_error.cost() < error.cost() {
                 error = trial_error;
-                core::mem::swap(&mut scratch.q, &mut scratch.trial);
-                core::mem::swap(&mut scratch.jacobian, &mut scratch.jacobian_trial);
+                scratch.current ^= 1;
                 lambda = (lambda * DAMPING_SHRINK).max(MIN_DAMPING);
             } else {
                 lambda *= DAMPING_GROW;
