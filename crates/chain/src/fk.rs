@@ -4,7 +4,21 @@ use dq_core::UnitDualQuaternion;
 use nalgebra::Matrix4;
 
 use crate::steps::Iso;
+use crate::trig::{BATCH, sin_cos_batch};
 use crate::{Chain, ChainError};
+
+/// Calls `visit(index, step, q, sin, cos)` for each joint in order, with the sine and
+/// cosine of `scale · q` computed a batch at a time, branch-free.
+#[inline(always)]
+fn sweep<S>(steps: &[S], q: &[f64], scale: f64, mut visit: impl FnMut(usize, &S, f64, f64, f64)) {
+    for (batch, (steps, q)) in steps.chunks(BATCH).zip(q.chunks(BATCH)).enumerate() {
+        let (s, c) = sin_cos_batch(q, scale);
+        for (k, ((step, &qk), (&sk, &ck))) in steps.iter().zip(q).zip(s.iter().zip(&c)).enumerate()
+        {
+            visit(batch * BATCH + k, step, qk, sk, ck);
+        }
+    }
+}
 
 impl Chain {
     #[inline]
@@ -23,18 +37,27 @@ impl Chain {
     #[inline(always)]
     fn dq_prefix(&self, q: &[f64]) -> UnitDualQuaternion {
         let mut t = UnitDualQuaternion::IDENTITY;
-        for (step, &qi) in self.dq_steps.iter().zip(q) {
-            t = step.apply(t, qi);
-        }
+        sweep(&self.dq_steps, q, 0.5, |k, step, qk, s, c| {
+            t = match (k, self.joints.first()) {
+                (0, Some(first)) => step.motion_with(first.origin, qk, s, c),
+                _ => step.apply_with(t, qk, s, c),
+            }
+        });
         t
     }
 
     #[inline(always)]
     fn matrix_prefix(&self, q: &[f64]) -> Iso {
         let mut t = Iso::IDENTITY;
-        for (step, &qi) in self.matrix_steps.iter().zip(q) {
-            step.apply(&mut t, qi);
-        }
+        sweep(&self.matrix_steps, q, 1.0, |k, step, qk, s, c| {
+            match (k, self.joints.first()) {
+                (0, Some(first)) => {
+                    t = first.origin_matrix;
+                    step.motion_with(&mut t, qk, s, c);
+                }
+                _ => step.apply_with(&mut t, qk, s, c),
+            }
+        });
         t
     }
 
@@ -81,17 +104,16 @@ impl Chain {
         }
         let mut pending = self.links.iter().zip(out.iter_mut()).peekable();
         let mut t = UnitDualQuaternion::IDENTITY;
-        let mut done = 0;
-        loop {
+        let mut emit = |t: UnitDualQuaternion, done: usize| {
             while let Some((link, slot)) = pending.next_if(|(l, _)| l.joints_before == done) {
                 *slot = link.dq_step.apply(t);
             }
-            let (Some(step), Some(&qi)) = (self.dq_steps.get(done), q.get(done)) else {
-                break;
-            };
-            t = step.apply(t, qi);
-            done += 1;
-        }
+        };
+        emit(t, 0);
+        sweep(&self.dq_steps, q, 0.5, |k, step, qk, s, c| {
+            t = step.apply_with(t, qk, s, c);
+            emit(t, k + 1);
+        });
         Ok(())
     }
 
@@ -166,19 +188,18 @@ impl Chain {
         }
         let mut pending = self.links.iter().zip(out.iter_mut()).peekable();
         let mut t = Iso::IDENTITY;
-        let mut done = 0;
-        loop {
+        let mut emit = |t: &Iso, done: usize| {
             while let Some((link, slot)) = pending.next_if(|(l, _)| l.joints_before == done) {
-                let mut pose = t;
+                let mut pose = *t;
                 link.matrix_step.apply(&mut pose);
                 *slot = pose.to_matrix4();
             }
-            let (Some(step), Some(&qi)) = (self.matrix_steps.get(done), q.get(done)) else {
-                break;
-            };
-            step.apply(&mut t, qi);
-            done += 1;
-        }
+        };
+        emit(&t, 0);
+        sweep(&self.matrix_steps, q, 1.0, |k, step, qk, s, c| {
+            step.apply_with(&mut t, qk, s, c);
+            emit(&t, k + 1);
+        });
         Ok(())
     }
 

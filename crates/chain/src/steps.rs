@@ -162,6 +162,9 @@ impl AxisKind {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum DqRotation {
     Identity,
+    /// A quarter turn about a coordinate axis (`c = |s| = √½`): the product needs no
+    /// multiplies but the final scaling by √½.
+    Quarter(Axis, bool),
     /// Rotation about x with half-angle cosine and sine.
     X(f64, f64),
     Y(f64, f64),
@@ -169,11 +172,89 @@ enum DqRotation {
     General(Quaternion),
 }
 
+/// The translation part of a constant, stored as half the translation (the dual part of
+/// `Trans(v)` is `½ v`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum DqTranslation {
+    None,
+    X(f64),
+    Y(f64),
+    Z(f64),
+    General(Quaternion),
+}
+
+/// `v` with components below `SNAP · |v|` (rounding residue of composing constants, e.g.
+/// 3e-18 next to 0.09) set to zero, so single-axis offsets get the single-axis product.
+fn snap_translation(v: [f64; 3]) -> [f64; 3] {
+    let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| if c.abs() <= SNAP * norm { 0.0 } else { c })
+}
+
+impl DqTranslation {
+    fn of(v: [f64; 3]) -> Self {
+        match snap_translation(v) {
+            [0.0, 0.0, 0.0] => Self::None,
+            [x, 0.0, 0.0] => Self::X(0.5 * x),
+            [0.0, y, 0.0] => Self::Y(0.5 * y),
+            [0.0, 0.0, z] => Self::Z(0.5 * z),
+            [x, y, z] => Self::General(Quaternion::pure([0.5 * x, 0.5 * y, 0.5 * z])),
+        }
+    }
+
+    /// `t · Trans(v)`: the dual part gains `real · ½v`; along a coordinate axis that
+    /// product is a signed permutation of `real` (4 multiplies instead of 16).
+    #[inline(always)]
+    fn apply(&self, t: UnitDualQuaternion) -> UnitDualQuaternion {
+        let r = t.real();
+        let d = t.dual();
+        let add = match *self {
+            Self::None => return t,
+            // r · (h i), r · (h j), r · (h k), written out.
+            Self::X(h) => Quaternion::new(-r.x * h, r.w * h, r.z * h, -r.y * h),
+            Self::Y(h) => Quaternion::new(-r.y * h, -r.z * h, r.w * h, r.x * h),
+            Self::Z(h) => Quaternion::new(-r.z * h, r.y * h, -r.x * h, r.w * h),
+            Self::General(half) => r * half,
+        };
+        UnitDualQuaternion::from_parts_unchecked(r, d + add)
+    }
+}
+
 /// A constant transform `Trans(t) · Rot` as the cheapest dual-quaternion product.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct DqConstant {
-    translation: Option<[f64; 3]>,
+    translation: DqTranslation,
     rotation: DqRotation,
+}
+
+/// A coordinate axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+/// `q · √½ (1 ± e)` for the unit quaternion `e` of `axis` (`negative` picks −): a quarter
+/// turn, as sums and differences of coefficients scaled once.
+#[inline(always)]
+fn quarter_turn(q: Quaternion, axis: Axis, negative: bool) -> Quaternion {
+    const H: f64 = core::f64::consts::FRAC_1_SQRT_2;
+    let Quaternion { w, x, y, z } = q;
+    let (w, x, y, z) = match (axis, negative) {
+        (Axis::X, false) => (w - x, x + w, y + z, z - y),
+        (Axis::X, true) => (w + x, x - w, y - z, z + y),
+        (Axis::Y, false) => (w - y, x - z, y + w, z + x),
+        (Axis::Y, true) => (w + y, x + z, y - w, z - x),
+        (Axis::Z, false) => (w - z, x + y, y - x, z + w),
+        (Axis::Z, true) => (w + z, x - y, y + x, z - w),
+    };
+    Quaternion::new(H * w, H * x, H * y, H * z)
+}
+
+/// Whether the unit half-angle pair `(c, s)` is a quarter turn, within rounding.
+fn quarter(c: f64, s: f64) -> Option<bool> {
+    let h = core::f64::consts::FRAC_1_SQRT_2;
+    ((c - h).abs() <= SNAP && (s.abs() - h).abs() <= SNAP).then_some(s < 0.0)
 }
 
 /// `(c, s)` scaled to unit length.
@@ -185,20 +266,19 @@ fn unit_pair(c: f64, s: f64) -> (f64, f64) {
 impl DqConstant {
     pub(crate) fn of(t: UnitDualQuaternion) -> Self {
         let r = t.real();
-        let v = t.translation();
-        let translation = (v != [0.0; 3]).then_some(v);
+        let translation = DqTranslation::of(t.translation());
         let small = |x: f64| x.abs() <= SNAP;
         let rotation = if small(r.x) && small(r.y) && small(r.z) && r.w > 0.0 {
             DqRotation::Identity
         } else if small(r.y) && small(r.z) {
             let (c, s) = unit_pair(r.w, r.x);
-            DqRotation::X(c, s)
+            quarter(c, s).map_or(DqRotation::X(c, s), |neg| DqRotation::Quarter(Axis::X, neg))
         } else if small(r.x) && small(r.z) {
             let (c, s) = unit_pair(r.w, r.y);
-            DqRotation::Y(c, s)
+            quarter(c, s).map_or(DqRotation::Y(c, s), |neg| DqRotation::Quarter(Axis::Y, neg))
         } else if small(r.x) && small(r.y) {
             let (c, s) = unit_pair(r.w, r.z);
-            DqRotation::Z(c, s)
+            quarter(c, s).map_or(DqRotation::Z(c, s), |neg| DqRotation::Quarter(Axis::Z, neg))
         } else {
             DqRotation::General(r)
         };
@@ -211,12 +291,13 @@ impl DqConstant {
     /// `t · self`.
     #[inline(always)]
     pub(crate) fn apply(&self, t: UnitDualQuaternion) -> UnitDualQuaternion {
-        let t = match self.translation {
-            Some(v) => t.mul_translation(v),
-            None => t,
-        };
+        let t = self.translation.apply(t);
         match self.rotation {
             DqRotation::Identity => t,
+            DqRotation::Quarter(axis, neg) => UnitDualQuaternion::from_parts_unchecked(
+                quarter_turn(t.real(), axis, neg),
+                quarter_turn(t.dual(), axis, neg),
+            ),
             DqRotation::X(c, s) => t.mul_rot_x(c, s),
             DqRotation::Y(c, s) => t.mul_rot_y(c, s),
             DqRotation::Z(c, s) => t.mul_rot_z(c, s),
@@ -237,7 +318,36 @@ impl DqJointStep {
     /// `t · origin · motion(q)`: one half-angle `sin_cos` for a revolute joint.
     #[inline(always)]
     pub(crate) fn apply(&self, t: UnitDualQuaternion, q: f64) -> UnitDualQuaternion {
-        let t = self.origin.apply(t);
+        let (s, c) = if self.prismatic {
+            (0.0, 1.0)
+        } else {
+            sin_cos(0.5 * q)
+        };
+        self.apply_with(t, q, s, c)
+    }
+
+    /// `t · origin · motion(q)`, given `s = sin(q/2)`, `c = cos(q/2)` (unused when
+    /// prismatic).
+    #[inline(always)]
+    pub(crate) fn apply_with(
+        &self,
+        t: UnitDualQuaternion,
+        q: f64,
+        s: f64,
+        c: f64,
+    ) -> UnitDualQuaternion {
+        self.motion_with(self.origin.apply(t), q, s, c)
+    }
+
+    /// `t · motion(q)` (no origin), given the half-angle sine and cosine.
+    #[inline(always)]
+    pub(crate) fn motion_with(
+        &self,
+        t: UnitDualQuaternion,
+        q: f64,
+        s: f64,
+        c: f64,
+    ) -> UnitDualQuaternion {
         if self.prismatic {
             let a = match self.axis {
                 AxisKind::X(sign) => [sign, 0.0, 0.0],
@@ -247,7 +357,6 @@ impl DqJointStep {
             };
             return t.mul_translation([q * a[0], q * a[1], q * a[2]]);
         }
-        let (s, c) = sin_cos(0.5 * q);
         match self.axis {
             AxisKind::X(sign) => t.mul_rot_x(c, sign * s),
             AxisKind::Y(sign) => t.mul_rot_y(c, sign * s),
@@ -263,6 +372,8 @@ impl DqJointStep {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum MatrixRotation {
     Identity,
+    /// A quarter turn about a coordinate axis: a signed exchange of two columns.
+    Quarter(Axis, bool),
     /// Rotation about x with full-angle cosine and sine.
     X(f64, f64),
     Y(f64, f64),
@@ -270,17 +381,32 @@ enum MatrixRotation {
     General(Matrix3<f64>),
 }
 
+/// The translation part of a constant, as a matrix product.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum MatrixTranslation {
+    None,
+    /// Along one coordinate axis (column index, length): `t += length · column`.
+    Axis(usize, f64),
+    General(Vector3<f64>),
+}
+
 /// A constant transform as the cheapest matrix product.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct MatrixConstant {
-    translation: Option<Vector3<f64>>,
+    translation: MatrixTranslation,
     rotation: MatrixRotation,
 }
 
 impl MatrixConstant {
     pub(crate) fn of(iso: Iso) -> Self {
         let m = iso.r;
-        let translation = (iso.t != Vector3::zeros()).then_some(iso.t);
+        let translation = match snap_translation([iso.t.x, iso.t.y, iso.t.z]) {
+            [0.0, 0.0, 0.0] => MatrixTranslation::None,
+            [x, 0.0, 0.0] => MatrixTranslation::Axis(0, x),
+            [0.0, y, 0.0] => MatrixTranslation::Axis(1, y),
+            [0.0, 0.0, z] => MatrixTranslation::Axis(2, z),
+            [x, y, z] => MatrixTranslation::General(Vector3::new(x, y, z)),
+        };
         let small = |x: f64| x.abs() <= SNAP;
         // Off-diagonal entries that must vanish for a rotation about each axis.
         let about_x = small(m[(0, 1)]) && small(m[(0, 2)]) && small(m[(1, 0)]) && small(m[(2, 0)]);
@@ -290,13 +416,19 @@ impl MatrixConstant {
             MatrixRotation::Identity
         } else if about_x && m[(0, 0)] > 0.0 {
             let (c, s) = unit_pair(m[(1, 1)], m[(2, 1)]);
-            MatrixRotation::X(c, s)
+            quarter_matrix(c, s).map_or(MatrixRotation::X(c, s), |n| {
+                MatrixRotation::Quarter(Axis::X, n)
+            })
         } else if about_y && m[(1, 1)] > 0.0 {
             let (c, s) = unit_pair(m[(0, 0)], m[(0, 2)]);
-            MatrixRotation::Y(c, s)
+            quarter_matrix(c, s).map_or(MatrixRotation::Y(c, s), |n| {
+                MatrixRotation::Quarter(Axis::Y, n)
+            })
         } else if about_z && m[(2, 2)] > 0.0 {
             let (c, s) = unit_pair(m[(0, 0)], m[(1, 0)]);
-            MatrixRotation::Z(c, s)
+            quarter_matrix(c, s).map_or(MatrixRotation::Z(c, s), |n| {
+                MatrixRotation::Quarter(Axis::Z, n)
+            })
         } else {
             MatrixRotation::General(m)
         };
@@ -309,11 +441,20 @@ impl MatrixConstant {
     /// `iso · self`.
     #[inline(always)]
     pub(crate) fn apply(&self, iso: &mut Iso) {
-        if let Some(v) = self.translation {
-            iso.t += iso.r * v;
+        match self.translation {
+            MatrixTranslation::None => {}
+            MatrixTranslation::Axis(column, length) => {
+                for row in 0..3 {
+                    iso.t[row] += length * iso.r[(row, column)];
+                }
+            }
+            MatrixTranslation::General(v) => iso.t += iso.r * v,
         }
         match self.rotation {
             MatrixRotation::Identity => {}
+            MatrixRotation::Quarter(Axis::X, neg) => swap_columns(&mut iso.r, 1, 2, neg),
+            MatrixRotation::Quarter(Axis::Y, neg) => swap_columns(&mut iso.r, 2, 0, neg),
+            MatrixRotation::Quarter(Axis::Z, neg) => swap_columns(&mut iso.r, 0, 1, neg),
             MatrixRotation::X(c, s) => rotate_columns(&mut iso.r, 1, 2, c, s),
             MatrixRotation::Y(c, s) => rotate_columns(&mut iso.r, 2, 0, c, s),
             MatrixRotation::Z(c, s) => rotate_columns(&mut iso.r, 0, 1, c, s),
@@ -333,6 +474,27 @@ fn rotate_columns(r: &mut Matrix3<f64>, i: usize, j: usize, c: f64, s: f64) {
     }
 }
 
+/// Whether the full-angle pair `(c, s)` is a quarter turn (`c = 0`, `s = ±1`), within
+/// rounding.
+fn quarter_matrix(c: f64, s: f64) -> Option<bool> {
+    (c.abs() <= SNAP && (s.abs() - 1.0).abs() <= SNAP).then_some(s < 0.0)
+}
+
+/// [`rotate_columns`] with `c = 0`, `s = ∓1`: `col_i' = ±col_j`, `col_j' = ∓col_i`.
+#[inline(always)]
+fn swap_columns(r: &mut Matrix3<f64>, i: usize, j: usize, negative: bool) {
+    for row in 0..3 {
+        let (a, b) = (r[(row, i)], r[(row, j)]);
+        if negative {
+            r[(row, i)] = -b;
+            r[(row, j)] = a;
+        } else {
+            r[(row, i)] = b;
+            r[(row, j)] = -a;
+        }
+    }
+}
+
 /// One moving joint of the reference path.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct MatrixJointStep {
@@ -342,10 +504,17 @@ pub(crate) struct MatrixJointStep {
 }
 
 impl MatrixJointStep {
-    /// `iso ← iso · origin · motion(q)`: one full-angle `sin_cos` for a revolute joint.
+    /// `iso ← iso · origin · motion(q)`, given `s = sin q`, `c = cos q` (unused when
+    /// prismatic).
     #[inline(always)]
-    pub(crate) fn apply(&self, iso: &mut Iso, q: f64) {
+    pub(crate) fn apply_with(&self, iso: &mut Iso, q: f64, s: f64, c: f64) {
         self.origin.apply(iso);
+        self.motion_with(iso, q, s, c);
+    }
+
+    /// `iso ← iso · motion(q)` (no origin), given the sine and cosine.
+    #[inline(always)]
+    pub(crate) fn motion_with(&self, iso: &mut Iso, q: f64, s: f64, c: f64) {
         if self.prismatic {
             let a = match self.axis {
                 AxisKind::X(sign) => Vector3::new(sign, 0.0, 0.0),
@@ -356,7 +525,6 @@ impl MatrixJointStep {
             iso.t += iso.r * (a * q);
             return;
         }
-        let (s, c) = sin_cos(q);
         match self.axis {
             AxisKind::X(sign) => rotate_columns(&mut iso.r, 1, 2, c, sign * s),
             AxisKind::Y(sign) => rotate_columns(&mut iso.r, 2, 0, c, sign * s),

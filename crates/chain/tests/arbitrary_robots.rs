@@ -96,6 +96,12 @@ fn angle_triple() -> impl Strategy<Value = [f64; 3]> {
             std::f64::consts::PI,
             std::f64::consts::PI
         ]),
+        // Quarter turns about each axis, both senses (the column-swap / no-multiply products).
+        (0usize..3, prop_oneof![Just(1.0), Just(-1.0)]).prop_map(|(axis, sign)| {
+            let mut rpy = [0.0; 3];
+            rpy[axis] = sign * std::f64::consts::FRAC_PI_2;
+            rpy
+        }),
         prop::array::uniform3(a),
     ]
 }
