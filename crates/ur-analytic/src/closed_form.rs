@@ -30,8 +30,9 @@ pub const WRIST_SINGULAR: f64 = 1e-10;
 const LENGTH_SLACK: f64 = 256.0 * f64::EPSILON;
 
 /// Relative reach miss (in units of the arm's size) up to which a branch is still handed to
-/// the solver's polish; see the elbow step of [`solve_dh`].
-const NEAR_MISS: f64 = 1e-9;
+/// the solver's polish; see the elbow step of [`solve_dh`]. A pose that far outside a
+/// boundary is answered only if the polish then reproduces it.
+pub(crate) const NEAR_MISS: f64 = 1e-9;
 
 /// All closed-form solutions of `pose` (frame 0 → frame 6 of `geometry`'s DH model).
 ///
@@ -55,48 +56,29 @@ pub fn solve_dh(
     pose: &UnitDualQuaternion,
     theta6_if_singular: f64,
 ) -> IkSolutions {
-    let r = pose.rotation();
-    let p = pose.translation();
-    let coefficients = [r.w, r.x, r.y, r.z, p[0], p[1], p[2]];
-    if !coefficients.iter().all(|c| c.is_finite()) || !theta6_if_singular.is_finite() {
+    solve_dh_with_near_miss(geometry, pose, theta6_if_singular, NEAR_MISS)
+}
+
+/// [`solve_dh`] with the near-miss window (relative to the arm's size) within which a branch
+/// that just misses a reach boundary is still returned, on the boundary, for the caller to
+/// polish or refine on a true chain. Calibrated arms need a window of their calibration's size.
+pub(crate) fn solve_dh_with_near_miss(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta6_if_singular: f64,
+    near_miss: f64,
+) -> IkSolutions {
+    let Some(terms) = PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) else {
         return IkSolutions::none(Unreachable::NonFinitePose);
-    }
-    let UrGeometry {
-        d1,
-        a2,
-        a3,
-        d4,
-        d5,
-        d6,
-    } = *geometry;
-
-    // Columns x6 (n), y6 (o), z6 (a) of the rotation matrix.
-    let (w, x, y, z) = (r.w, r.x, r.y, r.z);
-    let n = [
-        1.0 - 2.0 * (y * y + z * z),
-        2.0 * (x * y + w * z),
-        2.0 * (x * z - w * y),
-    ];
-    let o = [
-        2.0 * (x * y - w * z),
-        1.0 - 2.0 * (x * x + z * z),
-        2.0 * (y * z + w * x),
-    ];
-    let a = [
-        2.0 * (x * z + w * y),
-        2.0 * (y * z - w * x),
-        1.0 - 2.0 * (x * x + y * y),
-    ];
-
+    };
+    let (p05, d4, slack) = (terms.p05, geometry.d4, terms.slack);
     // θ1: the wrist centre p05 satisfies s1·x5 − c1·y5 = d4.
-    let p05 = [p[0] - d6 * a[0], p[1] - d6 * a[1], p[2] - d6 * a[2]];
     let radius2 = p05[0] * p05[0] + p05[1] * p05[1];
     let disc = radius2 - d4 * d4;
-    let scale = d1.abs() + a2.abs() + a3.abs() + d4.abs() + d5.abs() + d6.abs();
-    let slack = LENGTH_SLACK * (scale + p[0].abs() + p[1].abs() + p[2].abs());
     // |r − |d4|| ≤ slack, written on r² − d4² = (r − |d4|)(r + |d4|).
     let shoulder_slack = slack * (radius2.sqrt() + d4.abs());
-    if disc < -shoulder_slack || radius2 == 0.0 {
+    let shoulder_near_miss = (slack + near_miss * terms.scale) * (radius2.sqrt() + d4.abs());
+    if disc < -shoulder_near_miss || radius2 == 0.0 {
         return IkSolutions::none(Unreachable::WristCentreInsideShoulderCylinder {
             radius: radius2.sqrt(),
             d4: d4.abs(),
@@ -115,6 +97,135 @@ pub fn solve_dh(
     for &shoulder in shoulder_signs {
         let k = shoulder.as_f64() * root;
         let (c1, s1) = unit2(p05[0] * k - p05[1] * d4, p05[1] * k + p05[0] * d4);
+        terms.solve_shoulder(
+            shoulder,
+            shoulder_merged,
+            c1,
+            s1,
+            k,
+            &mut out,
+            &mut closest_cos3,
+        );
+    }
+    if out.is_empty() {
+        out.set_unreachable(Unreachable::ElbowOutOfReach {
+            cos_theta3: closest_cos3,
+        });
+    }
+    out
+}
+
+/// The solutions of one shoulder branch with θ1 given (the refinement of calibrated arms
+/// starts the two roots of a merged shoulder apart this way), labelled `shoulder`.
+pub(crate) fn solve_dh_at_theta1(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta1: f64,
+    shoulder: Sign,
+    theta6_if_singular: f64,
+    near_miss: f64,
+) -> IkSolutions {
+    let Some(terms) = PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) else {
+        return IkSolutions::none(Unreachable::NonFinitePose);
+    };
+    let (s1, c1) = sin_cos(theta1);
+    let k = c1 * terms.p05[0] + s1 * terms.p05[1];
+    let mut out = IkSolutions::new();
+    let mut closest_cos3 = f64::INFINITY;
+    terms.solve_shoulder(shoulder, false, c1, s1, k, &mut out, &mut closest_cos3);
+    out
+}
+
+/// What every shoulder branch of one pose shares.
+struct PoseTerms {
+    geometry: UrGeometry,
+    /// The pose's rotation and its first two columns.
+    r: Quaternion,
+    n: [f64; 3],
+    o: [f64; 3],
+    /// The wrist centre (frame-5 origin).
+    p05: [f64; 3],
+    /// The arm's size and the rounding slack of its reach conditions (metres).
+    scale: f64,
+    slack: f64,
+    near_miss: f64,
+    theta6_if_singular: f64,
+}
+
+impl PoseTerms {
+    /// The shared terms, or `None` for a non-finite pose or hint.
+    fn new(
+        geometry: &UrGeometry,
+        pose: &UnitDualQuaternion,
+        theta6_if_singular: f64,
+        near_miss: f64,
+    ) -> Option<Self> {
+        let r = pose.rotation();
+        let p = pose.translation();
+        let coefficients = [r.w, r.x, r.y, r.z, p[0], p[1], p[2]];
+        if !coefficients.iter().all(|c| c.is_finite()) || !theta6_if_singular.is_finite() {
+            return None;
+        }
+        let g = geometry;
+        // Columns x6 (n), y6 (o), z6 (a) of the rotation matrix.
+        let (w, x, y, z) = (r.w, r.x, r.y, r.z);
+        let n = [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y + w * z),
+            2.0 * (x * z - w * y),
+        ];
+        let o = [
+            2.0 * (x * y - w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z + w * x),
+        ];
+        let a = [
+            2.0 * (x * z + w * y),
+            2.0 * (y * z - w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ];
+        let p05 = [p[0] - g.d6 * a[0], p[1] - g.d6 * a[1], p[2] - g.d6 * a[2]];
+        let scale = g.to_array().iter().map(|v| v.abs()).sum::<f64>();
+        let slack = LENGTH_SLACK * (scale + p[0].abs() + p[1].abs() + p[2].abs());
+        Some(Self {
+            geometry: *g,
+            r,
+            n,
+            o,
+            p05,
+            scale,
+            slack,
+            near_miss,
+            theta6_if_singular,
+        })
+    }
+
+    /// Pushes the solutions of one shoulder branch: θ1 given by its (cos, sin) and the
+    /// wrist centre's x in the arm plane `k` (= x1 · p05).
+    #[allow(clippy::too_many_arguments)]
+    fn solve_shoulder(
+        &self,
+        shoulder: Sign,
+        shoulder_merged: bool,
+        c1: f64,
+        s1: f64,
+        k: f64,
+        out: &mut IkSolutions,
+        closest_cos3: &mut f64,
+    ) {
+        let PoseTerms {
+            geometry,
+            r,
+            n,
+            o,
+            p05,
+            scale,
+            slack,
+            near_miss,
+            theta6_if_singular,
+        } = *self;
+        let UrGeometry { d1, a2, a3, d5, .. } = geometry;
+        let geometry = &geometry;
         let theta1 = atan2(s1, c1);
 
         // Rotation of Q1⁻¹ · pose: conj(Rx(π/2)) · conj(Rz(θ1)) · r, with the half angle of θ1
@@ -181,7 +292,7 @@ pub fn solve_dh(
             let px = k + d5 * (c1 * (s6 * n[0] + c6 * o[0]) + s1 * (s6 * n[1] + c6 * o[1]));
             let py = p04[2] - d1;
             let cos3 = (px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
-            closest_cos3 = closest_cos3.min(cos3.abs());
+            *closest_cos3 = closest_cos3.min(cos3.abs());
             // The length slack as a slack on cos θ3: d(cos θ3)/dL = L / |a2·a3|.
             let per_length = (px * px + py * py).sqrt() / (a2 * a3).abs();
             let elbow_slack = slack * per_length;
@@ -190,7 +301,7 @@ pub fn solve_dh(
             // reach by less than θ1's own uncertainty can explain near the shoulder
             // singularity (θ1 error ≈ ε·r/h): the branch is kept on the boundary and the
             // solver polishes it on the chain, keeping it only if it then reproduces the pose.
-            if excess > NEAR_MISS * scale * per_length {
+            if excess > near_miss * scale * per_length {
                 continue;
             }
             let elbow_merged = elbow_on_boundary || excess >= -elbow_slack;
@@ -228,12 +339,6 @@ pub fn solve_dh(
             }
         }
     }
-    if out.is_empty() {
-        out.set_unreachable(Unreachable::ElbowOutOfReach {
-            cos_theta3: closest_cos3,
-        });
-    }
-    out
 }
 
 /// The elbow's reach as a function of θ6 at a wrist singularity. There the joint-5 axis lies

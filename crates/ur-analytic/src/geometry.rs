@@ -140,4 +140,29 @@ impl UrGeometry {
         }
         Ok(())
     }
+
+    /// The joints with the elbow at `theta3` and the shoulder turned so that the planar arm
+    /// points where it pointed before (same direction from the shoulder to the wrist-1
+    /// centre), θ2 + θ3 + θ4 and every other joint unchanged. DH angles in, DH angles out.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let g = UrGeometry::UR5;
+    /// let q = [0.3, -1.0, 0.8, -0.5, 1.1, 0.2];
+    /// // With θ3 → −θ3 it is the other elbow solution for the same wrist-1 centre.
+    /// let m = g.with_elbow(&q, -0.8);
+    /// let solver = UrSolver::new(g).unwrap();
+    /// let (angle, distance) = solver.fk(&q).distance(solver.fk(&m));
+    /// assert!(angle < 1e-12 && distance < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn with_elbow(&self, q: &[f64; 6], theta3: f64) -> [f64; 6] {
+        let (s2, c2) = dq_core::sin_cos(q[1]);
+        let (s23, c23) = dq_core::sin_cos(q[1] + q[2]);
+        let (x, y) = (self.a2 * c2 + self.a3 * c23, self.a2 * s2 + self.a3 * s23);
+        let (s3, c3) = dq_core::sin_cos(theta3);
+        let theta2 = dq_core::atan2(y, x) - dq_core::atan2(self.a3 * s3, self.a2 + self.a3 * c3);
+        let theta4 = q[1] + q[2] + q[3] - theta2 - theta3;
+        [q[0], theta2, theta3, theta4, q[4], q[5]].map(crate::wrap_angle)
+    }
 }

@@ -8,9 +8,10 @@ use nalgebra::{Matrix6, Vector6};
 
 use crate::solver::residual;
 
-/// Newton steps at most; from a closed-form start the error shrinks quadratically, so two or
-/// three reach rounding.
-const MAX_STEPS: usize = 12;
+/// Trial steps at most. From a closed-form start on an exact arm two or three reach
+/// rounding; a calibrated arm near a wrist singularity, where the ideal start is a few
+/// hundredths of a radian off in θ4/θ6, may need a dozen with growing damping.
+const MAX_STEPS: usize = 60;
 
 /// Residual below which iteration stops: rounding of poses of arms up to a few metres.
 pub(crate) const CONVERGED: f64 = 4.0 * f64::EPSILON;
@@ -40,8 +41,9 @@ pub(crate) fn newton(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; 6
         return f64::INFINITY;
     };
     let mut best = residual(&pose, target);
-    // λ starts at rounding level and grows only when a step fails (near singularities).
-    let mut lambda2 = 1e-24;
+    // Levenberg–Marquardt: λ² starts tiny (a Gauss–Newton step) and grows tenfold after a
+    // step that does not lower the residual, shrinks tenfold after one that does.
+    let mut lambda2 = 1e-20;
     for _ in 0..MAX_STEPS {
         if best <= CONVERGED {
             break;
@@ -53,7 +55,7 @@ pub(crate) fn newton(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; 6
             jjt[(d, d)] += lambda2;
         }
         let Some(y) = jjt.cholesky().map(|c| c.solve(&e)) else {
-            lambda2 = (lambda2 * 1e4).max(1e-16);
+            lambda2 = (lambda2 * 10.0).max(1e-16);
             continue;
         };
         let dq = j.transpose() * y;
@@ -67,8 +69,8 @@ pub(crate) fn newton(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; 6
             (*q, pose, columns, best) = (trial, trial_pose, trial_columns, r);
             lambda2 = (lambda2 * 0.1).max(1e-30);
         } else {
-            lambda2 = (lambda2 * 1e4).max(1e-16);
-            if lambda2 > 1.0 {
+            lambda2 = (lambda2 * 10.0).max(1e-16);
+            if lambda2 > 1e3 {
                 break;
             }
         }

@@ -189,6 +189,36 @@ impl core::fmt::Display for Unreachable {
     }
 }
 
+/// The eight branches in the solver's order: shoulder `+` before `−`, wrist `−` before `+`,
+/// elbow `+` before `−`.
+pub(crate) const ALL_BRANCHES: [Branch; 8] = {
+    let mut all = [Branch {
+        shoulder: Sign::Positive,
+        wrist: Sign::Negative,
+        elbow: Sign::Positive,
+    }; 8];
+    let mut i = 0;
+    while i < 8 {
+        all[i].shoulder = if i & 4 == 0 {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        };
+        all[i].wrist = if i & 2 == 0 {
+            Sign::Negative
+        } else {
+            Sign::Positive
+        };
+        all[i].elbow = if i & 1 == 0 {
+            Sign::Positive
+        } else {
+            Sign::Negative
+        };
+        i += 1;
+    }
+    all
+};
+
 /// The maximum number of closed-form solutions of a 6R UR-type arm.
 pub const MAX_SOLUTIONS: usize = 8;
 

@@ -3,8 +3,9 @@
 use chain::{Chain, DhConvention, DhJoint, JointLimits};
 use dq_core::UnitDualQuaternion;
 
+use crate::closed_form::{solve_dh_at_theta1, solve_dh_with_near_miss};
 use crate::refine::newton;
-use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, solve_dh, wrap_angle};
+use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, wrap_angle};
 
 /// Exact-path answers whose residual exceeds this get a Newton polish on the ideal chain.
 /// Only answers that sit on a reach boundary within the closed form's slack (stacked
@@ -15,6 +16,32 @@ const POLISH_ABOVE: f64 = 1e-13;
 /// closed form's own answers are at rounding level; this guards the boundary-slack and the
 /// refined answers, so that nothing that misses the pose is presented as a solution.
 const ACCEPT_RESIDUAL: f64 = 1e-10;
+
+/// Near-miss window of the exact path: boundary answers within rounding-level reach misses
+/// (see `closed_form`), polished afterwards.
+const NEAR_MISS_EXACT: f64 = crate::closed_form::NEAR_MISS;
+
+/// Near-miss window of the refined path, relative to the arm's size: the ideal geometry's
+/// reach boundaries sit up to a calibration's size (≤ 1 cm, the recognition tolerance) from
+/// the true chain's, so branches that the ideal arm just misses are refined too.
+const CALIBRATED_NEAR_MISS: f64 = 1e-2;
+
+/// Refined answers this close in every joint (radians) are one answer.
+const DUPLICATE_GAP: f64 = 1e-9;
+
+/// Rounds of target correction per branch on a calibrated arm (each gains about three
+/// digits; Newton steps finish).
+const CORRECTION_ROUNDS: usize = 6;
+
+/// How far (radians) from a merged elbow a calibrated arm's refinement starts each of its two
+/// elbow branches: about where a millimetre of calibration puts them.
+const ELBOW_NUDGE: f64 = 0.05;
+
+/// How far (radians) from a merged shoulder the refinement starts each of its two roots.
+const SHOULDER_NUDGE: f64 = 0.05;
+
+/// Miss (metres / radians) below which target correction hands over to Newton steps.
+const CORRECTED_ENOUGH: f64 = 1e-9;
 
 /// Which computation produced a solver's answers.
 ///
@@ -223,24 +250,26 @@ impl UrSolver {
     fn solve_with_theta6(&self, pose: &UnitDualQuaternion, theta6_joint: f64) -> IkSolutions {
         let pose_dh = self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse();
         let theta6_dh = self.map.sign[5] * theta6_joint + self.map.offset[5];
-        let mut sols = solve_dh(&self.geometry, &pose_dh, theta6_dh);
+        let near_miss = if self.refine_on.is_some() {
+            CALIBRATED_NEAR_MISS
+        } else {
+            NEAR_MISS_EXACT
+        };
+        let mut sols = solve_dh_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss);
         if sols.is_empty() {
             return sols;
         }
-        for s in sols.as_mut_slice() {
-            match &self.refine_on {
-                None => {
+        match &self.refine_on {
+            None => {
+                for s in sols.as_mut_slice() {
                     s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
                     if s.residual > POLISH_ABOVE {
                         s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
                     }
                     s.joints = self.map.dh_to_joints(&s.joints);
                 }
-                Some(chain) => {
-                    s.joints = self.map.dh_to_joints(&s.joints);
-                    s.residual = newton(chain, pose, &mut s.joints);
-                }
             }
+            Some(chain) => sols = self.refine_branches(chain, pose, theta6_dh, &sols),
         }
         let best = sols
             .iter()
@@ -269,6 +298,105 @@ impl UrSolver {
             sols.set_unreachable(Unreachable::OutsideJointLimits);
         }
         sols
+    }
+
+    /// Refines closed-form answers on the true chain, branch by branch. Newton steps from
+    /// the ideal answers alone lose branches near singularities, where a calibration of a
+    /// millimetre moves a solution by a tenth of a radian or splits a merged one in two. So
+    /// each of the eight branches is first followed by *corrected targets*: solve the ideal
+    /// closed form for a target `T'`, measure where the true chain then lands, move `T'` by
+    /// the miss, repeat — the closed form keeps the branch, and the miss shrinks by the
+    /// calibration's relative size (≈ 1e-3) per round. Newton steps then finish to rounding;
+    /// answers that converge to the same joints are kept once.
+    fn refine_branches(
+        &self,
+        chain: &Chain,
+        pose: &UnitDualQuaternion,
+        theta6_dh: f64,
+        ideal: &IkSolutions,
+    ) -> IkSolutions {
+        let mut out = IkSolutions::new();
+        let mut best = f64::INFINITY;
+        for branch in crate::solution::ALL_BRANCHES {
+            let mut target = *pose;
+            let mut current = None;
+            for round in 0..CORRECTION_ROUNDS {
+                let candidates = if round == 0 {
+                    *ideal
+                } else {
+                    self.closed_form(&target, theta6_dh, CALIBRATED_NEAR_MISS)
+                };
+                let Some(mut pick) = closest_branch(&candidates, branch).copied() else {
+                    break;
+                };
+                if pick.singularity.shoulder {
+                    // A merged shoulder may be two true ones: start on this branch's side
+                    // (the `+` root has the smaller θ1 − ψ when d4 > 0).
+                    let side = branch.shoulder.as_f64() * self.geometry.d4.signum();
+                    let theta1 = pick.joints[0] - side * SHOULDER_NUDGE;
+                    let target_dh = self.base_to_dh.inverse() * target * self.dh_to_tip.inverse();
+                    let apart = solve_dh_at_theta1(
+                        &self.geometry,
+                        &target_dh,
+                        theta1,
+                        branch.shoulder,
+                        theta6_dh,
+                        CALIBRATED_NEAR_MISS,
+                    );
+                    if let Some(p) = closest_branch(&apart, branch) {
+                        pick = *p;
+                    }
+                }
+                let mut dh = pick.joints;
+                if pick.singularity.elbow {
+                    // A merged elbow may be two true ones: start on this branch's side.
+                    let folded = dh[2].abs() > core::f64::consts::FRAC_PI_2;
+                    let magnitude = if folded {
+                        core::f64::consts::PI - ELBOW_NUDGE
+                    } else {
+                        ELBOW_NUDGE
+                    };
+                    dh = self
+                        .geometry
+                        .with_elbow(&dh, branch.elbow.as_f64() * magnitude);
+                }
+                let joints = self.map.dh_to_joints(&dh);
+                current = Some(IkSolution { joints, ..pick });
+                let reached = fk6(chain, &joints);
+                if residual(&reached, pose) <= CORRECTED_ENOUGH {
+                    break;
+                }
+                target = target * reached.inverse() * *pose;
+            }
+            let Some(mut s) = current else { continue };
+            s.branch = branch;
+            s.residual = newton(chain, pose, &mut s.joints);
+            best = best.min(s.residual);
+            let duplicate = out.iter().any(|o| {
+                o.joints
+                    .iter()
+                    .zip(s.joints)
+                    .all(|(a, b)| wrap_angle(a - b).abs() < DUPLICATE_GAP)
+            });
+            if !duplicate && s.residual <= ACCEPT_RESIDUAL {
+                out.push(s);
+            }
+        }
+        if out.is_empty() {
+            out.set_unreachable(Unreachable::RefinementFailed { residual: best });
+        }
+        out
+    }
+
+    /// The closed form for a pose in the chain's frames, in DH angles.
+    fn closed_form(
+        &self,
+        pose: &UnitDualQuaternion,
+        theta6_dh: f64,
+        near_miss: f64,
+    ) -> IkSolutions {
+        let pose_dh = self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse();
+        solve_dh_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss)
     }
 
     /// The solution nearest `seed` by the weighted squared joint distance
@@ -437,4 +565,15 @@ pub(crate) fn dh_chain(g: &UrGeometry) -> Result<Chain, UrError> {
         DhJoint::revolute(g.d6, 0.0, 0.0, 0.0),
     ];
     Ok(Chain::from_dh(DhConvention::Standard, &rows)?)
+}
+
+/// The candidate on `branch`, or when the closed form has none there (merged or out of
+/// reach), the one that agrees with it on the most branch choices.
+fn closest_branch(candidates: &IkSolutions, branch: crate::Branch) -> Option<&IkSolution> {
+    let agreement = |s: &IkSolution| {
+        usize::from(s.branch.shoulder == branch.shoulder)
+            + usize::from(s.branch.wrist == branch.wrist)
+            + usize::from(s.branch.elbow == branch.elbow)
+    };
+    candidates.iter().rev().max_by_key(|s| agreement(s))
 }

@@ -4,7 +4,9 @@ mod common;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use common::{Rng, closest, conditioned_bound, joint_gap, min_pairwise_gap, recovery_bound};
+use common::{
+    Rng, closest, conditioned_bound, generic_joints, joint_gap, min_pairwise_gap, recovery_bound,
+};
 use dq_core::{Quaternion, UnitDualQuaternion};
 use ur_analytic::{IkSolutions, Unreachable, UrGeometry, UrSolver, solve_dh};
 
@@ -96,7 +98,7 @@ fn wrist_singularity_exact() {
         let solver = UrSolver::new(g).unwrap();
         for theta5 in [0.0, PI, -PI] {
             for _ in 0..200 {
-                let mut q = rng.joints();
+                let mut q = generic_joints(&mut rng, &g);
                 q[4] = theta5;
                 let pose = solver.fk(&q);
                 let plain = solver.solve(&pose);
@@ -137,7 +139,7 @@ fn wrist_singularity_near() {
     for offset in [1e-7, -1e-7, 3e-8] {
         for base in [0.0, PI] {
             for _ in 0..500 {
-                let mut q = rng.joints();
+                let mut q = generic_joints(&mut rng, &UrGeometry::UR5);
                 q[4] = base + offset;
                 let sols = solver.solve(&solver.fk(&q));
                 assert_reproduces(&sols, "near wrist singularity");
@@ -159,7 +161,7 @@ fn elbow_stretched_and_folded() {
         let solver = UrSolver::new(g).unwrap();
         for theta3 in [0.0, PI] {
             for _ in 0..200 {
-                let mut q = rng.joints();
+                let mut q = generic_joints(&mut rng, &g);
                 q[2] = theta3;
                 let pose = solver.fk(&q);
                 let sols = solver.solve_seeded(&pose, &q);

@@ -94,3 +94,22 @@ pub fn sigma_min(g: &UrGeometry, q: &[f64; 6]) -> f64 {
 pub fn conditioned_bound(g: &UrGeometry, q: &[f64; 6]) -> f64 {
     1e-9 + 1e-14 / sigma_min(g, q).max(1e-300)
 }
+
+/// Six random joints away from every singularity (|sin θ3|, |sin θ5| and the shoulder
+/// distance h/reach all above `margin`), so that a test can put one joint exactly on a
+/// singularity and know it is the only one; stacked singularities have their own test.
+pub fn generic_joints_with_margin(rng: &mut Rng, g: &UrGeometry, margin: f64) -> [f64; 6] {
+    loop {
+        let q = rng.joints();
+        let h = g.a2 * q[1].cos() + g.a3 * (q[1] + q[2]).cos() + g.d5 * (q[1] + q[2] + q[3]).sin();
+        let reach = g.a2.abs() + g.a3.abs();
+        if q[2].sin().abs() > margin && q[4].sin().abs() > margin && (h / reach).abs() > margin {
+            return q;
+        }
+    }
+}
+
+/// [`generic_joints_with_margin`] with a margin of 0.05.
+pub fn generic_joints(rng: &mut Rng, g: &UrGeometry) -> [f64; 6] {
+    generic_joints_with_margin(rng, g, 0.05)
+}
