@@ -49,11 +49,10 @@ impl<'a> Tree<'a> {
             let parent = lookup(&joint.name, &joint.parent.link)?;
             let child = lookup(&joint.name, &joint.child.link)?;
             if let Some(slot) = parent_joint.get_mut(child) {
-                if let Some(first) = *slot {
-                    let first: usize = first;
+                if let Some(first) = slot.and_then(|f: usize| robot.joints.get(f)) {
                     return Err(ChainError::KinematicLoop {
                         link: joint.child.link.clone(),
-                        joints: vec![robot.joints[first].name.clone(), joint.name.clone()],
+                        joints: vec![first.name.clone(), joint.name.clone()],
                     });
                 }
                 *slot = Some(j);
