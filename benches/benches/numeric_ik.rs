@@ -1,7 +1,8 @@
 //! The generic numerical IK of `chain` on the UR5: one solve of a random reachable pose
 //! (`fk` of a joint vector uniform in `[−π, π]⁶`) from the zero vector, default settings
 //! (tolerance 1e-10 m / 1e-10 rad, restart seed 0). Inputs cycle over 1024 precomputed
-//! targets drawn with `chain::SplitMix64` (seed 1).
+//! targets drawn with `chain::SplitMix64` (seed 1). Also the Jacobians the solver runs on
+//! (`jacobian/ur5_geometric`, `jacobian/ur5_pose`), over the joint vectors of those targets.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::hint::black_box;
@@ -28,11 +29,12 @@ fn ur5() -> Chain {
 fn bench_numeric_ik(c: &mut Criterion) {
     let arm = ur5();
     let mut rng = SplitMix64::new(1);
-    let targets: Vec<_> = (0..1024)
-        .map(|_| {
-            let q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-PI, PI));
-            arm.fk(&q).expect("six joint values")
-        })
+    let joints: Vec<[f64; 6]> = (0..1024)
+        .map(|_| std::array::from_fn(|_| rng.uniform(-PI, PI)))
+        .collect();
+    let targets: Vec<_> = joints
+        .iter()
+        .map(|q| arm.fk(q).expect("six joint values"))
         .collect();
     let ik = NumericIk::default();
     let mut out = [0.0; 6];
@@ -42,6 +44,29 @@ fn bench_numeric_ik(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & 1023;
             ik.solve(&arm, black_box(&targets[i]), &[0.0; 6], &mut out)
+        })
+    });
+    group.finish();
+
+    let mut group = c.benchmark_group("jacobian");
+    let mut geometric = [[0.0; 6]; 6];
+    group.bench_function("ur5_geometric", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            arm.jacobian(black_box(&joints[i]), &mut geometric)
+        })
+    });
+    let mut pose = [[0.0; 8]; 6];
+    group.bench_function("ur5_pose", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            arm.pose_jacobian(black_box(&joints[i]), &mut pose)
+        })
+    });
+    group.bench_function("ur5_fk_same_inputs", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            arm.fk(black_box(&joints[i]))
         })
     });
     group.finish();
