@@ -4,7 +4,7 @@
 //! angles per pose; with the out-of-line libm `atan2` that alone would cost more than the
 //! rest of the solve.
 //! No well-kept crate offers an inlinable f64 `atan2` of full precision, so this is written
-//! here: reduction of `min/max` to three intervals and the minimax polynomial of fdlibm's
+//! here: reduction of `min/max` by tan(π/8) and the minimax polynomial of fdlibm's
 //! `atan` (coefficients published with fdlibm by Sun Microsystems, freely usable). The result
 //! agrees with the correctly rounded value to about two units in the last place.
 
@@ -13,9 +13,6 @@
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
-/// atan(0.5), split into a head and a tail for an exact sum.
-const ATAN_HALF_HI: f64 = 4.636_476_090_008_060_935_15e-1;
-const ATAN_HALF_LO: f64 = 2.269_877_745_296_168_709_24e-17;
 /// Tail of π/4 beyond the f64 `FRAC_PI_4`.
 const PI_4_LO: f64 = 3.061_616_997_868_383_017_93e-17;
 
@@ -43,18 +40,23 @@ fn atan_poly_tail(t: f64) -> f64 {
     -t * (s1 + s2)
 }
 
-/// `atan(t)` for `0 ≤ t ≤ 1`.
+/// tan(π/8): above it, `atan t = π/4 + atan((t − 1)/(t + 1))` with |(t − 1)/(t + 1)| ≤ tan(π/8),
+/// inside the polynomial's interval |u| < 7/16.
+const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
+
+/// `atan(t)` for `0 ≤ t ≤ 1`, branch-free (both reductions are selected, not jumped to: the
+/// angles of random joint values make the interval unpredictable).
 #[inline(always)]
 fn atan_unit(t: f64) -> f64 {
-    if t < 0.4375 {
-        t + atan_poly_tail(t)
-    } else if t < 0.6875 {
-        let u = (2.0 * t - 1.0) / (2.0 + t);
-        ATAN_HALF_HI + ((atan_poly_tail(u) + ATAN_HALF_LO) + u)
+    let big = t > TAN_PI_8;
+    let reduced = (t - 1.0) / (t + 1.0);
+    let u = if big { reduced } else { t };
+    let (hi, lo) = if big {
+        (FRAC_PI_4, PI_4_LO)
     } else {
-        let u = (t - 1.0) / (t + 1.0);
-        FRAC_PI_4 + ((atan_poly_tail(u) + PI_4_LO) + u)
-    }
+        (0.0, 0.0)
+    };
+    hi + ((atan_poly_tail(u) + lo) + u)
 }
 
 /// `atan2(y, x)`: the angle of the point `(x, y)` in (−π, π], like [`f64::atan2`] to about
@@ -80,14 +82,10 @@ pub fn atan2(y: f64, x: f64) -> f64 {
         };
     }
     let swap = ay > ax;
-    let t = if swap { ax / ay } else { ay / ax };
-    let mut a = atan_unit(t);
-    if swap {
-        a = FRAC_PI_2 - a;
-    }
-    if x < 0.0 {
-        a = PI - a;
-    }
+    let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+    let a = atan_unit(num / den);
+    let a = if swap { FRAC_PI_2 - a } else { a };
+    let a = if x < 0.0 { PI - a } else { a };
     a.copysign(y)
 }
 

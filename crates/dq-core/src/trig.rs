@@ -66,15 +66,70 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() > FAST_LIMIT {
         return x.sin_cos();
     }
-    let k = (x * TWO_OVER_PI).round();
+    let k = round_small(x * TWO_OVER_PI);
     let r = ((x - k * PIO2_HI) - k * PIO2_MID) - k * PIO2_LO;
     let (s, c) = kernel(r);
-    // Quadrant k mod 4 rotates (s, c) by k quarter turns.
-    match (k as i64) & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
+    quadrant(k as i64, s, c)
+}
+
+/// Rotates `(sin r, cos r)` by `k` quarter turns without branches (random joint angles make
+/// the quadrant unpredictable): odd `k` swaps the pair, and the signs follow bit 1 of `k`
+/// (sine) and of `k + 1` (cosine).
+#[inline(always)]
+pub(crate) fn quadrant(k: i64, s: f64, c: f64) -> (f64, f64) {
+    let swap = k & 1 != 0;
+    let (s, c) = if swap { (c, s) } else { (s, c) };
+    let sign_s = ((k & 2) as u64) << 62;
+    let sign_c = (((k + 1) & 2) as u64) << 62;
+    (
+        f64::from_bits(s.to_bits() ^ sign_s),
+        f64::from_bits(c.to_bits() ^ sign_c),
+    )
+}
+
+/// 1.5 · 2⁵²: adding and subtracting it rounds any |x| < 2⁵¹ to the nearest integer (ties to
+/// even) in the default rounding mode.
+const ROUNDING_MAGIC: f64 = 6_755_399_441_055_744.0;
+
+/// `x` rounded to the nearest integer, for |x| < 2⁵¹. On baseline x86-64 (no SSE4.1)
+/// `f64::round` is a call into libm; this is two additions.
+///
+/// ```
+/// assert_eq!(dq_core::round_small(2.5), 2.0);
+/// assert_eq!(dq_core::round_small(-1.7), -2.0);
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn round_small(x: f64) -> f64 {
+    (x + ROUNDING_MAGIC) - ROUNDING_MAGIC
+}
+
+/// Wraps an angle into (−π, π].
+///
+/// ```
+/// use dq_core::wrap_angle;
+/// use std::f64::consts::PI;
+/// assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+/// assert_eq!(wrap_angle(-PI), PI);
+/// assert_eq!(wrap_angle(1e300).abs() <= PI, true);
+/// ```
+#[inline]
+#[must_use]
+pub fn wrap_angle(angle: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let turns = angle / TAU;
+    let whole = if turns.abs() < 1e15 {
+        round_small(turns)
+    } else {
+        turns.round()
+    };
+    let wrapped = angle - TAU * whole;
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else if wrapped > PI {
+        wrapped - TAU
+    } else {
+        wrapped
     }
 }
 
@@ -122,6 +177,30 @@ mod tests {
         assert!(s.is_nan() && c.is_nan());
         let (s, c) = sin_cos(f64::INFINITY);
         assert!(s.is_nan() && c.is_nan());
+    }
+
+    #[test]
+    fn quadrants_match_std_on_every_multiple_of_a_quarter_turn() {
+        for k in -9..=9 {
+            let x = f64::from(k) * core::f64::consts::FRAC_PI_2 + 0.3;
+            let (s, c) = sin_cos(x);
+            assert!(
+                (s - x.sin()).abs() < 3e-16 && (c - x.cos()).abs() < 3e-16,
+                "k = {k}"
+            );
+        }
+    }
+
+    #[test]
+    fn round_small_and_wrap_angle() {
+        for x in [-3.5, -2.5, -0.5, 0.49, 0.5, 1.5, 1e14 + 0.5] {
+            assert_eq!(round_small(x), x.round_ties_even());
+        }
+        for a in [-7.0, -3.2, 0.0, 3.2, 100.0, -1e16] {
+            let w = wrap_angle(a);
+            assert!(w > -core::f64::consts::PI && w <= core::f64::consts::PI);
+            assert!(((a - w) / core::f64::consts::TAU).fract().abs() < 1e-9 || a.abs() > 1e15);
+        }
     }
 
     #[test]

@@ -316,9 +316,10 @@ impl PoseTerms {
             } else {
                 &[Sign::Positive, Sign::Negative]
             };
+            let theta3_abs = atan2(sin3_abs, cos3);
             for &elbow in elbow_signs {
                 let sin3 = elbow.as_f64() * sin3_abs;
-                let theta3 = atan2(sin3, cos3);
+                let theta3 = elbow.as_f64() * theta3_abs;
                 let (ka, kb) = (a2 + a3 * cos3, a3 * sin3);
                 let theta2 = atan2(py * ka - px * kb, px * ka + py * kb);
                 let theta4 = wrap_angle(theta234 - theta2 - theta3);
