@@ -83,7 +83,7 @@ impl JointMap {
     }
 }
 
-/// A UR inverse-kinematics solver: the closed form of [`solve_dh`] in the frames of a
+/// A UR inverse-kinematics solver: the closed form of [`crate::solve_dh`] in the frames of a
 /// chain (`base` → `tool0` for the built-in models), with its joint limits, residuals
 /// checked against forward kinematics, and refinement for arms that are UR-like but not
 /// exact.
