@@ -1,10 +1,9 @@
 //! Forward kinematics: the dual-quaternion fast path and the homogeneous-matrix reference.
 
-use dq_core::UnitDualQuaternion;
+use dq_core::{SIN_COS_BATCH as BATCH, UnitDualQuaternion, sin_cos_batch};
 use nalgebra::Matrix4;
 
 use crate::steps::Iso;
-use crate::trig::{BATCH, sin_cos_batch};
 use crate::{Chain, ChainError};
 
 /// Calls `visit(index, step, q, sin, cos)` for each joint in order, with the sine and

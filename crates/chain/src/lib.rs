@@ -34,7 +34,6 @@ mod jacobian;
 mod model;
 mod numeric_ik;
 mod steps;
-mod trig;
 mod urdf;
 
 pub use dh::{DhConvention, DhJoint};

@@ -4,9 +4,9 @@
 //!
 //! The method is described on [`NumericIk`].
 
-use core::f64::consts::{PI, TAU};
+use core::f64::consts::PI;
 
-use dq_core::UnitDualQuaternion;
+use dq_core::{UnitDualQuaternion, wrap_angle};
 use nalgebra::{Matrix6, Vector6};
 
 use crate::{Chain, ChainError, JointKind};
@@ -292,13 +292,6 @@ fn clamp_to_limits(chain: &Chain, i: usize, x: f64) -> f64 {
         Some(l) => x.clamp(l.lower, l.upper),
         None => x,
     }
-}
-
-/// `x` moved by a multiple of 2π into `(−π, π]`.
-#[inline]
-fn wrap_angle(x: f64) -> f64 {
-    let w = x - TAU * (x / TAU).round();
-    if w <= -PI { w + TAU } else { w }
 }
 
 impl NumericIk {

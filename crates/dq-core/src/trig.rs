@@ -10,7 +10,7 @@
 //! fall back to the standard library.
 
 // The constants are fdlibm's published values, kept digit for digit.
-#![allow(clippy::excessive_precision)]
+#![allow(clippy::excessive_precision, clippy::neg_cmp_op_on_partial_ord)]
 
 /// π/2 split into a 33-bit head (so `k * PIO2_HI` is exact for |k| < 2^20) and a tail.
 const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
@@ -52,7 +52,8 @@ fn kernel(r: f64) -> (f64, f64) {
 /// Returns `(sin x, cos x)`.
 ///
 /// Agrees with [`f64::sin_cos`] to about one unit in the last place and is several times
-/// faster, because it inlines into the caller and shares the argument reduction.
+/// faster: it inlines into the caller, shares the argument reduction, and has no branch on
+/// the quadrant (random joint angles make it unpredictable) nor a libm call for rounding.
 ///
 /// ```
 /// let (s, c) = dq_core::sin_cos(0.5);
@@ -63,27 +64,76 @@ fn kernel(r: f64) -> (f64, f64) {
 #[must_use]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     // NaN, infinities and huge arguments go to the standard library.
-    if x.is_nan() || x.abs() > FAST_LIMIT {
+    if !(x.abs() <= FAST_LIMIT) {
         return x.sin_cos();
     }
-    let k = round_small(x * TWO_OVER_PI);
-    let r = ((x - k * PIO2_HI) - k * PIO2_MID) - k * PIO2_LO;
-    let (s, c) = kernel(r);
-    quadrant(k as i64, s, c)
+    sin_cos_fast(x)
 }
 
-/// Rotates `(sin r, cos r)` by `k` quarter turns without branches (random joint angles make
-/// the quadrant unpredictable): odd `k` swaps the pair, and the signs follow bit 1 of `k`
-/// (sine) and of `k + 1` (cosine).
+/// Lanes of [`sin_cos_batch`].
+pub const SIN_COS_BATCH: usize = 8;
+
+/// `(sin(scale·q[i]), cos(scale·q[i]))` for every `i < q.len() ≤` [`SIN_COS_BATCH`], in one
+/// branch-free loop the compiler vectorises (forward kinematics knows all its joint angles
+/// up front); lanes beyond `q.len()` (and beyond the batch) hold `(0, 1)`. `scale` is ½ for
+/// dual-quaternion half angles, 1 for matrices.
+///
+/// ```
+/// let (s, c) = dq_core::sin_cos_batch(&[0.2, -1.0, 3.0], 0.5);
+/// assert!((s[1] - (-0.5f64).sin()).abs() < 1e-16 && (c[2] - 1.5f64.cos()).abs() < 1e-16);
+/// assert_eq!((s[5], c[5]), (0.0, 1.0));
+/// ```
 #[inline(always)]
-pub(crate) fn quadrant(k: i64, s: f64, c: f64) -> (f64, f64) {
-    let swap = k & 1 != 0;
-    let (s, c) = if swap { (c, s) } else { (s, c) };
-    let sign_s = ((k & 2) as u64) << 62;
-    let sign_c = (((k + 1) & 2) as u64) << 62;
+#[must_use]
+pub fn sin_cos_batch(q: &[f64], scale: f64) -> ([f64; SIN_COS_BATCH], [f64; SIN_COS_BATCH]) {
+    let mut x = [0.0; SIN_COS_BATCH];
+    for (xi, &qi) in x.iter_mut().zip(q) {
+        *xi = scale * qi;
+    }
+    // Huge or non-finite angles are rare: hand them to the standard library. (`&` rather
+    // than `&&`/`all`, so the check has no early exit and vectorises.)
+    if !x.iter().fold(true, |ok, v| ok & (v.abs() <= FAST_LIMIT)) {
+        return sin_cos_batch_std(&x);
+    }
+    let mut s = [0.0; SIN_COS_BATCH];
+    let mut c = [0.0; SIN_COS_BATCH];
+    for ((xi, so), co) in x.iter().zip(&mut s).zip(&mut c) {
+        (*so, *co) = sin_cos_fast(*xi);
+    }
+    (s, c)
+}
+
+/// The rare path of [`sin_cos_batch`]: the standard library, lane by lane.
+#[cold]
+#[inline(never)]
+fn sin_cos_batch_std(x: &[f64; SIN_COS_BATCH]) -> ([f64; SIN_COS_BATCH], [f64; SIN_COS_BATCH]) {
+    let mut s = [0.0; SIN_COS_BATCH];
+    let mut c = [1.0; SIN_COS_BATCH];
+    for ((xi, si), ci) in x.iter().zip(&mut s).zip(&mut c) {
+        (*si, *ci) = xi.sin_cos();
+    }
+    (s, c)
+}
+
+/// `(sin x, cos x)` for |x| ≤ `FAST_LIMIT`, without branches: round-to-nearest by adding and
+/// subtracting 1.5·2⁵² (whose sum's low mantissa bits are the quadrant), Cody–Waite
+/// reduction, the kernel, and the quadrant rotation done with bit masks.
+#[inline(always)]
+fn sin_cos_fast(x: f64) -> (f64, f64) {
+    let shifted = x * TWO_OVER_PI + ROUNDING_MAGIC;
+    let k = shifted - ROUNDING_MAGIC;
+    let quadrant = shifted.to_bits();
+    let r = ((x - k * PIO2_HI) - k * PIO2_MID) - k * PIO2_LO;
+    let (sin_r, cos_r) = kernel(r);
+    // Quadrant k: odd k swaps to (cos r, −sin r); k = 2, 3 (mod 4) negate both.
+    let swap = 0u64.wrapping_sub(quadrant & 1);
+    let negate = (quadrant & 2) << 62;
+    let (sb, cb) = (sin_r.to_bits(), cos_r.to_bits());
+    let sin_bits = (sb & !swap) | (cb & swap);
+    let cos_bits = (cb & !swap) | ((sb ^ (1 << 63)) & swap);
     (
-        f64::from_bits(s.to_bits() ^ sign_s),
-        f64::from_bits(c.to_bits() ^ sign_c),
+        f64::from_bits(sin_bits ^ negate),
+        f64::from_bits(cos_bits ^ negate),
     )
 }
 
@@ -201,6 +251,26 @@ mod tests {
             assert!(w > -core::f64::consts::PI && w <= core::f64::consts::PI);
             assert!(((a - w) / core::f64::consts::TAU).fract().abs() < 1e-9 || a.abs() > 1e15);
         }
+    }
+
+    #[test]
+    fn batch_agrees_with_scalar_and_std() {
+        let mut worst: f64 = 0.0;
+        for chunk in 0..10_000 {
+            let q: [f64; SIN_COS_BATCH] =
+                core::array::from_fn(|i| -40.0 + 0.001 * f64::from(chunk * 8 + i as i32));
+            let (s, c) = sin_cos_batch(&q, 0.5);
+            for i in 0..SIN_COS_BATCH {
+                assert_eq!((s[i], c[i]), sin_cos(0.5 * q[i]));
+                let (se, ce) = (0.5 * q[i]).sin_cos();
+                worst = worst.max((s[i] - se).abs()).max((c[i] - ce).abs());
+            }
+        }
+        assert!(worst <= 2.3e-16, "worst {worst:e}");
+        let (s, c) = sin_cos_batch(&[1.0, f64::NAN, 1e7], 1.0);
+        assert_eq!((s[0], c[0]), 1.0f64.sin_cos());
+        assert!(s[1].is_nan() && c[1].is_nan());
+        assert_eq!((s[2], c[2]), 1e7f64.sin_cos());
     }
 
     #[test]
