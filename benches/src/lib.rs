@@ -3,7 +3,8 @@
 
 use std::f64::consts::PI;
 
-use dq_core::UnitDualQuaternion;
+use dq_core::{Quaternion, UnitDualQuaternion};
+use nalgebra::{Isometry3, Matrix3, Matrix4, Point3, Vector4};
 use ur_analytic::{UrGeometry, UrSolver};
 
 /// Inputs per bench: enough to defeat branch prediction on the data, small enough for L1.
@@ -52,4 +53,379 @@ pub fn ur5_poses(n: usize, seed: u64) -> Vec<UnitDualQuaternion> {
         .iter()
         .map(|q| solver.fk(q))
         .collect()
+}
+
+// ---------------------------------------------------------------------------------------
+// Rigid-transform representations compared by `compose/*`, `transform_point/*` and the
+// report (`cargo xtask report`): one function per operation and representation, so the
+// criterion benches and the report's own timing loop run the same code.
+// ---------------------------------------------------------------------------------------
+
+/// A rigid transform as a hand-written row-major 3×4 matrix `[R | t]` on plain arrays
+/// (`m[row][column]`, last column the translation), the specialised matrix baseline.
+pub type Matrix3x4 = [[f64; 4]; 3];
+
+/// A rigid transform as the thesis's quaternion–vector pair: unit rotation quaternion and
+/// translation (7 numbers).
+pub type QuatTrans = (Quaternion, [f64; 3]);
+
+/// `n` rigid transforms from a fixed-seed generator: rotations from normalised random
+/// quaternions with coefficients in [−1, 1) (rejecting norms below 0.1), translations in
+/// [−1, 1)³ metres.
+///
+/// ```
+/// let ts = dqk_benches::transforms(5, 3);
+/// assert_eq!(ts.len(), 5);
+/// assert!(ts.iter().all(|t| (t.real().norm() - 1.0).abs() < 1e-15));
+/// ```
+#[must_use]
+pub fn transforms(n: usize, seed: u64) -> Vec<UnitDualQuaternion> {
+    let mut rng = chain::SplitMix64::new(seed);
+    (0..n)
+        .map(|_| {
+            loop {
+                let q = Quaternion::new(
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                );
+                let t = [
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                ];
+                if q.norm() > 0.1
+                    && let Some(unit) = q.normalize()
+                {
+                    break UnitDualQuaternion::from_rotation_translation(unit, t);
+                }
+            }
+        })
+        .collect()
+}
+
+/// `n` points in [−1, 1)³ from a fixed-seed generator.
+///
+/// ```
+/// let ps = dqk_benches::points(4, 9);
+/// assert!(ps.iter().flatten().all(|c| c.abs() <= 1.0));
+/// ```
+#[must_use]
+pub fn points(n: usize, seed: u64) -> Vec<[f64; 3]> {
+    let mut rng = chain::SplitMix64::new(seed);
+    (0..n)
+        .map(|_| std::array::from_fn(|_| rng.uniform(-1.0, 1.0)))
+        .collect()
+}
+
+/// The nalgebra 4×4 homogeneous matrix of a transform.
+///
+/// ```
+/// use dq_core::UnitDualQuaternion;
+/// assert_eq!(dqk_benches::to_matrix4(&UnitDualQuaternion::IDENTITY), nalgebra::Matrix4::identity());
+/// ```
+#[must_use]
+pub fn to_matrix4(t: &UnitDualQuaternion) -> Matrix4<f64> {
+    Matrix4::from(*t)
+}
+
+/// The nalgebra isometry (unit quaternion + translation) of a transform.
+///
+/// ```
+/// use dq_core::UnitDualQuaternion;
+/// assert_eq!(dqk_benches::to_na_isometry3(&UnitDualQuaternion::IDENTITY), nalgebra::Isometry3::identity());
+/// ```
+#[must_use]
+pub fn to_na_isometry3(t: &UnitDualQuaternion) -> Isometry3<f64> {
+    Isometry3::from(*t)
+}
+
+/// Composition `a · b` of unit dual quaternions (dq-core's product, 48 multiplies).
+///
+/// ```
+/// use dq_core::UnitDualQuaternion;
+/// let t = dqk_benches::transforms(1, 1)[0];
+/// assert!(dqk_benches::compose_dq(&t, &t.inverse()).approx_eq(UnitDualQuaternion::IDENTITY, 1e-15));
+/// ```
+#[inline]
+#[must_use]
+pub fn compose_dq(a: &UnitDualQuaternion, b: &UnitDualQuaternion) -> UnitDualQuaternion {
+    *a * *b
+}
+
+/// Composition `a · b` of nalgebra 4×4 matrices (the general product, 64 multiplies).
+///
+/// ```
+/// let m = nalgebra::Matrix4::new_scaling(2.0);
+/// assert_eq!(dqk_benches::compose_matrix4(&m, &m)[(0, 0)], 4.0);
+/// ```
+#[inline]
+#[must_use]
+pub fn compose_matrix4(a: &Matrix4<f64>, b: &Matrix4<f64>) -> Matrix4<f64> {
+    a * b
+}
+
+/// Composition `a · b` of `[R | t]` matrices, written out for the implicit last row
+/// `[0 0 0 1]`: `R = Ra Rb`, `t = Ra tb + ta` (36 multiplies).
+///
+/// ```
+/// use dqk_benches::{compose_isometry3x4, transforms};
+/// let ts = transforms(2, 5);
+/// let m = compose_isometry3x4(&ts[0].to_matrix3x4(), &ts[1].to_matrix3x4());
+/// let expect = (ts[0] * ts[1]).to_matrix3x4();
+/// assert!(m.iter().flatten().zip(expect.iter().flatten()).all(|(a, b)| (a - b).abs() < 1e-14));
+/// ```
+#[inline]
+#[must_use]
+pub fn compose_isometry3x4(a: &Matrix3x4, b: &Matrix3x4) -> Matrix3x4 {
+    std::array::from_fn(|i| {
+        let r = a[i];
+        [
+            r[0] * b[0][0] + r[1] * b[1][0] + r[2] * b[2][0],
+            r[0] * b[0][1] + r[1] * b[1][1] + r[2] * b[2][1],
+            r[0] * b[0][2] + r[1] * b[1][2] + r[2] * b[2][2],
+            r[0] * b[0][3] + r[1] * b[1][3] + r[2] * b[2][3] + r[3],
+        ]
+    })
+}
+
+/// Composition of quaternion–translation pairs, `(qa qb, qa tb qa* + ta)`
+/// ([`dq_core::pair::compose`]).
+///
+/// ```
+/// use dqk_benches::{compose_quat_trans, transforms};
+/// let ts = transforms(2, 5);
+/// let (q, t) = compose_quat_trans(&ts[0].to_rotation_translation(), &ts[1].to_rotation_translation());
+/// let expect = (ts[0] * ts[1]).translation();
+/// assert!((0..3).all(|i| (t[i] - expect[i]).abs() < 1e-14));
+/// assert!(q.angle_to((ts[0] * ts[1]).rotation()) < 1e-7);
+/// ```
+#[inline]
+#[must_use]
+pub fn compose_quat_trans(a: &QuatTrans, b: &QuatTrans) -> QuatTrans {
+    dq_core::pair::compose(*a, *b)
+}
+
+/// Composition `a · b` of nalgebra isometries (unit quaternion + translation).
+///
+/// ```
+/// let i = nalgebra::Isometry3::identity();
+/// assert_eq!(dqk_benches::compose_na_isometry3(&i, &i), i);
+/// ```
+#[inline]
+#[must_use]
+pub fn compose_na_isometry3(a: &Isometry3<f64>, b: &Isometry3<f64>) -> Isometry3<f64> {
+    a * b
+}
+
+/// `R p + t` with a unit dual quaternion ([`UnitDualQuaternion::transform_point`]).
+///
+/// ```
+/// use dq_core::UnitDualQuaternion;
+/// assert_eq!(dqk_benches::transform_point_dq(&UnitDualQuaternion::IDENTITY, &[1.0, 2.0, 3.0]), [1.0, 2.0, 3.0]);
+/// ```
+#[inline]
+#[must_use]
+pub fn transform_point_dq(t: &UnitDualQuaternion, p: &[f64; 3]) -> [f64; 3] {
+    t.transform_point(*p)
+}
+
+/// `M (p, 1)` with a nalgebra 4×4 matrix (the homogeneous product), first three rows.
+///
+/// ```
+/// let m = nalgebra::Matrix4::new_translation(&nalgebra::Vector3::new(1.0, 0.0, 0.0));
+/// assert_eq!(dqk_benches::transform_point_matrix4(&m, &[1.0, 2.0, 3.0]), [2.0, 2.0, 3.0]);
+/// ```
+#[inline]
+#[must_use]
+pub fn transform_point_matrix4(m: &Matrix4<f64>, p: &[f64; 3]) -> [f64; 3] {
+    let h = m * Vector4::new(p[0], p[1], p[2], 1.0);
+    [h.x, h.y, h.z]
+}
+
+/// `R p + t` with a hand-written `[R | t]` (9 multiplies).
+///
+/// ```
+/// let m = [[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+/// assert_eq!(dqk_benches::transform_point_isometry3x4(&m, &[1.0, 2.0, 3.0]), [2.0, 2.0, 3.0]);
+/// ```
+#[inline]
+#[must_use]
+pub fn transform_point_isometry3x4(m: &Matrix3x4, p: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2] + m[i][3])
+}
+
+/// `q p q* + t` with a quaternion–translation pair ([`Quaternion::rotate_vector`]).
+///
+/// ```
+/// use dq_core::Quaternion;
+/// let pair = (Quaternion::IDENTITY, [1.0, 0.0, 0.0]);
+/// assert_eq!(dqk_benches::transform_point_quat_trans(&pair, &[1.0, 2.0, 3.0]), [2.0, 2.0, 3.0]);
+/// ```
+#[inline]
+#[must_use]
+pub fn transform_point_quat_trans(pair: &QuatTrans, p: &[f64; 3]) -> [f64; 3] {
+    let v = pair.0.rotate_vector(*p);
+    [v[0] + pair.1[0], v[1] + pair.1[1], v[2] + pair.1[2]]
+}
+
+/// `R p + t` with a nalgebra isometry.
+///
+/// ```
+/// let iso = nalgebra::Isometry3::translation(1.0, 0.0, 0.0);
+/// assert_eq!(dqk_benches::transform_point_na_isometry3(&iso, &[1.0, 2.0, 3.0]), [2.0, 2.0, 3.0]);
+/// ```
+#[inline]
+#[must_use]
+pub fn transform_point_na_isometry3(iso: &Isometry3<f64>, p: &[f64; 3]) -> [f64; 3] {
+    let q = iso * Point3::new(p[0], p[1], p[2]);
+    [q.x, q.y, q.z]
+}
+
+/// Re-imposes the unit invariant of a dual quaternion ([`UnitDualQuaternion::normalize`]).
+///
+/// ```
+/// use dq_core::UnitDualQuaternion;
+/// let i = UnitDualQuaternion::IDENTITY;
+/// assert_eq!(dqk_benches::renormalize_dq(&i), i);
+/// ```
+#[inline]
+#[must_use]
+pub fn renormalize_dq(t: &UnitDualQuaternion) -> UnitDualQuaternion {
+    t.normalize()
+}
+
+/// Re-normalises the quaternion of a quaternion–translation pair (the translation needs
+/// nothing). A zero quaternion is left as it is.
+///
+/// ```
+/// use dq_core::Quaternion;
+/// let (q, _) = dqk_benches::renormalize_quat_trans(&(Quaternion::new(2.0, 0.0, 0.0, 0.0), [1.0; 3]));
+/// assert_eq!(q, Quaternion::IDENTITY);
+/// ```
+#[inline]
+#[must_use]
+pub fn renormalize_quat_trans(pair: &QuatTrans) -> QuatTrans {
+    (pair.0.normalize().unwrap_or(pair.0), pair.1)
+}
+
+/// Gram–Schmidt re-orthonormalisation of a rotation block given by its columns `c0, c1, c2`:
+/// `c0` normalised, `c1` made orthogonal to it and normalised, `c2 = c0 × c1` (so the result
+/// is a proper rotation). Returns the new columns.
+///
+/// ```
+/// let c = dqk_benches::gram_schmidt([[2.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 5.0]]);
+/// assert_eq!(c, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+/// ```
+#[inline]
+#[must_use]
+pub fn gram_schmidt(columns: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let [a, b, _] = columns;
+    let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let unit = |u: [f64; 3]| {
+        let inv = 1.0 / dot(u, u).sqrt();
+        [u[0] * inv, u[1] * inv, u[2] * inv]
+    };
+    let x = unit(a);
+    let k = dot(x, b);
+    let y = unit([b[0] - k * x[0], b[1] - k * x[1], b[2] - k * x[2]]);
+    let z = [
+        x[1] * y[2] - x[2] * y[1],
+        x[2] * y[0] - x[0] * y[2],
+        x[0] * y[1] - x[1] * y[0],
+    ];
+    [x, y, z]
+}
+
+/// [`gram_schmidt`] on the rotation block of a `[R | t]` matrix.
+///
+/// ```
+/// let m = [[2.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0]];
+/// let r = dqk_benches::renormalize_isometry3x4(&m);
+/// assert_eq!(r, [[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0]]);
+/// ```
+#[inline]
+#[must_use]
+pub fn renormalize_isometry3x4(m: &Matrix3x4) -> Matrix3x4 {
+    let c = gram_schmidt(std::array::from_fn(|j| [m[0][j], m[1][j], m[2][j]]));
+    std::array::from_fn(|i| [c[0][i], c[1][i], c[2][i], m[i][3]])
+}
+
+/// [`gram_schmidt`] on the rotation block of a nalgebra 4×4 matrix (the last row is reset
+/// to `[0 0 0 1]`).
+///
+/// ```
+/// let m = nalgebra::Matrix4::new_scaling(3.0);
+/// assert_eq!(dqk_benches::renormalize_matrix4(&m), nalgebra::Matrix4::identity());
+/// ```
+#[inline]
+#[must_use]
+pub fn renormalize_matrix4(m: &Matrix4<f64>) -> Matrix4<f64> {
+    let c = gram_schmidt(std::array::from_fn(|j| [m[(0, j)], m[(1, j)], m[(2, j)]]));
+    let mut out = *m;
+    for (j, column) in c.iter().enumerate() {
+        for (i, value) in column.iter().enumerate() {
+            out[(i, j)] = *value;
+        }
+    }
+    out.fixed_view_mut::<1, 4>(3, 0)
+        .copy_from_slice(&[0.0, 0.0, 0.0, 1.0]);
+    out
+}
+
+/// The nearest rotation (polar factor `U Vᵀ` of the SVD, sign-corrected to determinant +1)
+/// to the rotation block of a nalgebra 4×4 matrix: the optimal, and costly,
+/// re-orthonormalisation. The last row is reset to `[0 0 0 1]`.
+///
+/// ```
+/// let m = nalgebra::Matrix4::new_scaling(3.0);
+/// let r = dqk_benches::renormalize_matrix4_svd(&m);
+/// assert!((r - nalgebra::Matrix4::identity()).norm() < 1e-15);
+/// ```
+#[inline]
+#[must_use]
+pub fn renormalize_matrix4_svd(m: &Matrix4<f64>) -> Matrix4<f64> {
+    let block: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let svd = block.svd(true, true);
+    let (Some(u), Some(v_t)) = (svd.u, svd.v_t) else {
+        return *m;
+    };
+    let mut r = u * v_t;
+    if r.determinant() < 0.0 {
+        let mut u = u;
+        u.column_mut(2).neg_mut();
+        r = u * v_t;
+    }
+    let mut out = *m;
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+    out.fixed_view_mut::<1, 4>(3, 0)
+        .copy_from_slice(&[0.0, 0.0, 0.0, 1.0]);
+    out
+}
+
+/// The standard-DH chain (`base` → `tool0` frames) of a UR geometry, as the UR solver's
+/// ideal model uses: α = (π/2, 0, 0, π/2, −π/2, 0).
+///
+/// # Errors
+/// [`chain::ChainError`] when a length is not finite.
+///
+/// ```
+/// let arm = dqk_benches::ur_dh_chain(&ur_analytic::UrGeometry::UR5).unwrap();
+/// assert_eq!(arm.dof(), 6);
+/// ```
+pub fn ur_dh_chain(geometry: &UrGeometry) -> Result<chain::Chain, chain::ChainError> {
+    use std::f64::consts::FRAC_PI_2;
+    let [d1, a2, a3, d4, d5, d6] = geometry.to_array();
+    chain::Chain::from_dh(
+        chain::DhConvention::Standard,
+        &[
+            chain::DhJoint::revolute(d1, 0.0, FRAC_PI_2, 0.0),
+            chain::DhJoint::revolute(0.0, a2, 0.0, 0.0),
+            chain::DhJoint::revolute(0.0, a3, 0.0, 0.0),
+            chain::DhJoint::revolute(d4, 0.0, FRAC_PI_2, 0.0),
+            chain::DhJoint::revolute(d5, 0.0, -FRAC_PI_2, 0.0),
+            chain::DhJoint::revolute(d6, 0.0, 0.0, 0.0),
+        ],
+    )
 }
