@@ -44,48 +44,44 @@ fn atan_poly_tail(t: f64) -> f64 {
 /// inside the polynomial's interval |u| < 7/16.
 const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 
-/// `atan(t)` for `0 ≤ t ≤ 1`, branch-free (both reductions are selected, not jumped to: the
-/// angles of random joint values make the interval unpredictable).
+/// `atan(num / den)` for `0 ≤ num ≤ den`, branch-free (the reduction is selected, not jumped
+/// to: the angles of random joint values make it unpredictable) and with one division.
 #[inline(always)]
-fn atan_unit(t: f64) -> f64 {
-    let big = t > TAN_PI_8;
-    let reduced = (t - 1.0) / (t + 1.0);
-    let u = if big { reduced } else { t };
-    let (hi, lo) = if big {
-        (FRAC_PI_4, PI_4_LO)
-    } else {
-        (0.0, 0.0)
-    };
+fn atan_ratio(num: f64, den: f64) -> f64 {
+    let big = num > TAN_PI_8 * den;
+    let (n, d) = if big { (num - den, num + den) } else { (num, den) };
+    let u = n / d;
+    let (hi, lo) = if big { (FRAC_PI_4, PI_4_LO) } else { (0.0, 0.0) };
     hi + ((atan_poly_tail(u) + lo) + u)
 }
 
 /// `atan2(y, x)`: the angle of the point `(x, y)` in (−π, π], like [`f64::atan2`] to about
-/// two units in the last place, and inlinable. `atan2(±0, +0)` is ±0 and `atan2(±0, −0)` is
-/// ±π, as in the standard library; non-finite input falls back to the standard library.
+/// two units in the last place, and inlinable. Non-finite input and `(±0, ±0)` are handed to
+/// the standard library, so signed zeros and infinities behave as there.
 ///
 /// ```
 /// let a = dq_core::atan2(1.0, -1.0);
 /// assert!((a - 3.0 * std::f64::consts::FRAC_PI_4).abs() < 1e-15);
 /// ```
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn atan2(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
-    if !(ax.is_finite() && ay.is_finite()) {
+    if !(ax.is_finite() && ay.is_finite()) || (ay == 0.0 && ax == 0.0) {
         return y.atan2(x);
     }
-    if ay == 0.0 && ax == 0.0 {
-        return if x.is_sign_negative() {
-            PI.copysign(y)
-        } else {
-            y
-        };
-    }
+    atan2_finite(y, x)
+}
+
+/// `atan2` for finite arguments not both zero, without branches.
+#[inline(always)]
+fn atan2_finite(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
     let swap = ay > ax;
     let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
-    let a = atan_unit(num / den);
+    let a = atan_ratio(num, den);
     let a = if swap { FRAC_PI_2 - a } else { a };
-    let a = if x < 0.0 { PI - a } else { a };
+    let a = if x.is_sign_negative() { PI - a } else { a };
     a.copysign(y)
 }
 

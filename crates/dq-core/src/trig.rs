@@ -167,7 +167,7 @@ pub fn round_small(x: f64) -> f64 {
 #[must_use]
 pub fn wrap_angle(angle: f64) -> f64 {
     use core::f64::consts::{PI, TAU};
-    let turns = angle / TAU;
+    let turns = angle * (1.0 / TAU);
     let whole = if turns.abs() < 1e15 {
         round_small(turns)
     } else {

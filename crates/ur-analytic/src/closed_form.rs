@@ -12,6 +12,8 @@
 //! - θ3, θ2, θ4 (eq. 4.33–4.44): the frame-4 origin seen from frame 1 is the tip of the planar
 //!   two-link arm (a2, a3); θ4 is what is left of θ234.
 
+use core::f64::consts::PI;
+
 use dq_core::{Quaternion, UnitDualQuaternion, atan2, sin_cos};
 
 use crate::{
@@ -51,6 +53,7 @@ pub(crate) const NEAR_MISS: f64 = 1e-9;
 /// assert!(sols.iter().any(|s| s.joints.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-12)));
 /// ```
 #[must_use]
+#[inline]
 pub fn solve_dh(
     geometry: &UrGeometry,
     pose: &UnitDualQuaternion,
@@ -226,6 +229,8 @@ impl PoseTerms {
         } = *self;
         let UrGeometry { d1, a2, a3, d5, .. } = geometry;
         let geometry = &geometry;
+        let a2a3 = (a2 * a3).abs();
+        let inv_2a2a3 = 0.5 / (a2 * a3);
         let theta1 = atan2(s1, c1);
 
         // Rotation of Q1⁻¹ · pose: conj(Rx(π/2)) · conj(Rz(θ1)) · r, with the half angle of θ1
@@ -291,20 +296,21 @@ impl PoseTerms {
             // it does not inherit θ1's ill-conditioning near the shoulder singularity.
             let px = k + d5 * (c1 * (s6 * n[0] + c6 * o[0]) + s1 * (s6 * n[1] + c6 * o[1]));
             let py = p04[2] - d1;
-            let cos3 = (px * px + py * py - a2 * a2 - a3 * a3) / (2.0 * a2 * a3);
+            let reach2 = px * px + py * py;
+            let cos3 = (reach2 - a2 * a2 - a3 * a3) * inv_2a2a3;
             *closest_cos3 = closest_cos3.min(cos3.abs());
-            // The length slack as a slack on cos θ3: d(cos θ3)/dL = L / |a2·a3|.
-            let per_length = (px * px + py * py).sqrt() / (a2 * a3).abs();
-            let elbow_slack = slack * per_length;
-            let excess = cos3.abs() - 1.0;
-            // Beyond the slack but within NEAR_MISS the wrist-1 centre misses the elbow's
-            // reach by less than θ1's own uncertainty can explain near the shoulder
-            // singularity (θ1 error ≈ ε·r/h): the branch is kept on the boundary and the
-            // solver polishes it on the chain, keeping it only if it then reproduces the pose.
-            if excess > near_miss * scale * per_length {
+            // The length slack as a slack on cos θ3 (d(cos θ3)/dL = L / |a2·a3|), compared as
+            // `excess·|a2·a3|` against `slack·L`, without a division. Beyond the slack but
+            // within the near-miss window the wrist-1 centre misses the elbow's reach by less
+            // than θ1's own uncertainty can explain near the shoulder singularity (θ1 error
+            // ≈ ε·r/h): the branch is kept on the boundary and the solver polishes it on the
+            // chain, keeping it only if it then reproduces the pose.
+            let reach = reach2.sqrt();
+            let excess = (cos3.abs() - 1.0) * a2a3;
+            if excess > near_miss * scale * reach {
                 continue;
             }
-            let elbow_merged = elbow_on_boundary || excess >= -elbow_slack;
+            let elbow_merged = elbow_on_boundary || excess >= -slack * reach;
             let sin3_abs = if elbow_merged {
                 0.0
             } else {
@@ -324,7 +330,15 @@ impl PoseTerms {
                 let theta2 = atan2(py * ka - px * kb, px * ka + py * kb);
                 let theta4 = wrap_angle(theta234 - theta2 - theta3);
                 out.push(IkSolution {
-                    joints: [theta1, theta2, theta3, theta4, wrap_angle(theta5), theta6],
+                    // θ5 = ±β with β ∈ [0, π]: only −π needs wrapping.
+                    joints: [
+                        theta1,
+                        theta2,
+                        theta3,
+                        theta4,
+                        if theta5 == -PI { PI } else { theta5 },
+                        theta6,
+                    ],
                     branch: Branch {
                         shoulder,
                         wrist,
