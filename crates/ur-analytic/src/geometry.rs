@@ -1,5 +1,7 @@
 //! The six DH lengths of a Universal Robots arm and the nine built-in models.
 
+use chain::{Chain, DhConvention, DhJoint};
+
 use crate::UrError;
 
 /// The kinematic lengths of a UR-type arm in UR's standard-DH convention (metres):
@@ -139,6 +141,41 @@ impl UrGeometry {
             }
         }
         Ok(())
+    }
+
+    /// The standard-DH table of this geometry, `α = (π/2, 0, 0, π/2, −π/2, 0)`, joint limits
+    /// ±2π (frame 0 = `base`, frame 6 = `tool0`).
+    ///
+    /// ```
+    /// let rows = ur_analytic::UrGeometry::UR5.dh_joints();
+    /// assert_eq!((rows[1].a, rows[3].d), (-0.425, 0.10915));
+    /// ```
+    #[must_use]
+    pub fn dh_joints(&self) -> [DhJoint; 6] {
+        let h = core::f64::consts::FRAC_PI_2;
+        let tau = core::f64::consts::TAU;
+        [
+            DhJoint::revolute(self.d1, 0.0, h, 0.0),
+            DhJoint::revolute(0.0, self.a2, 0.0, 0.0),
+            DhJoint::revolute(0.0, self.a3, 0.0, 0.0),
+            DhJoint::revolute(self.d4, 0.0, h, 0.0),
+            DhJoint::revolute(self.d5, 0.0, -h, 0.0),
+            DhJoint::revolute(self.d6, 0.0, 0.0, 0.0),
+        ]
+        .map(|j| j.with_limits(-tau, tau))
+    }
+
+    /// The chain of [`UrGeometry::dh_joints`] (DH frames; `link_0` … `link_6`).
+    ///
+    /// # Errors
+    /// A [`UrError::Chain`] when a length is not finite.
+    ///
+    /// ```
+    /// let arm = ur_analytic::UrGeometry::UR10.to_chain().unwrap();
+    /// assert_eq!(arm.dof(), 6);
+    /// ```
+    pub fn to_chain(&self) -> Result<Chain, UrError> {
+        Ok(Chain::from_dh(DhConvention::Standard, &self.dh_joints())?)
     }
 
     /// The joints with the elbow at `theta3` and the shoulder turned so that the planar arm

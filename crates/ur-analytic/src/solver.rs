@@ -1,6 +1,6 @@
 //! `UrSolver`: the closed form wrapped with the chain's frames, joint limits and residuals.
 
-use chain::{Chain, DhConvention, DhJoint, JointLimits};
+use chain::{Chain, JointLimits};
 use dq_core::UnitDualQuaternion;
 
 use crate::closed_form::{solve_dh_at_theta1, solve_dh_with_near_miss};
@@ -555,16 +555,7 @@ pub(crate) fn fk6(chain: &Chain, q: &[f64; 6]) -> UnitDualQuaternion {
 
 /// The ideal UR chain in DH frames (standard convention, frame 0 → frame 6).
 pub(crate) fn dh_chain(g: &UrGeometry) -> Result<Chain, UrError> {
-    let h = core::f64::consts::FRAC_PI_2;
-    let rows = [
-        DhJoint::revolute(g.d1, 0.0, h, 0.0),
-        DhJoint::revolute(0.0, g.a2, 0.0, 0.0),
-        DhJoint::revolute(0.0, g.a3, 0.0, 0.0),
-        DhJoint::revolute(g.d4, 0.0, h, 0.0),
-        DhJoint::revolute(g.d5, 0.0, -h, 0.0),
-        DhJoint::revolute(g.d6, 0.0, 0.0, 0.0),
-    ];
-    Ok(Chain::from_dh(DhConvention::Standard, &rows)?)
+    g.to_chain()
 }
 
 /// The candidate on `branch`, or when the closed form has none there (merged or out of

@@ -72,16 +72,7 @@ pub fn recovery_bound(g: &UrGeometry, q: &[f64; 6]) -> f64 {
 
 /// The smallest singular value of the UR arm's geometric Jacobian at `q` (DH frames).
 pub fn sigma_min(g: &UrGeometry, q: &[f64; 6]) -> f64 {
-    let h = std::f64::consts::FRAC_PI_2;
-    let rows = [
-        chain::DhJoint::revolute(g.d1, 0.0, h, 0.0),
-        chain::DhJoint::revolute(0.0, g.a2, 0.0, 0.0),
-        chain::DhJoint::revolute(0.0, g.a3, 0.0, 0.0),
-        chain::DhJoint::revolute(g.d4, 0.0, h, 0.0),
-        chain::DhJoint::revolute(g.d5, 0.0, -h, 0.0),
-        chain::DhJoint::revolute(g.d6, 0.0, 0.0, 0.0),
-    ];
-    let arm = chain::Chain::from_dh(chain::DhConvention::Standard, &rows).unwrap();
+    let arm = g.to_chain().unwrap();
     let mut columns = [[0.0; 6]; 6];
     arm.jacobian(q, &mut columns).unwrap();
     let j = nalgebra::Matrix6::from_fn(|r, c| columns[c][r]);
