@@ -1,0 +1,260 @@
+//! Section 2 of the report: every criterion bench ID timed in one run with the report's own
+//! loop, on the same fixtures and through the same functions as `benches/`.
+
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+use chain::{NumericIk, SplitMix64};
+use dq_core::UnitDualQuaternion;
+use dqk_benches as fx;
+use indicatif::ProgressBar;
+use nalgebra::Matrix4;
+use ur_analytic::{IkSolutions, UrGeometry, solve_dh};
+
+use crate::ReportError;
+use crate::timing::{Budget, Timing, measure};
+
+/// Size of the batch of `ik/batch_10k_ur5`.
+pub const BATCH_POSES: usize = 10_000;
+
+/// One measured bench ID.
+#[derive(Clone, Debug)]
+pub struct SpeedRow {
+    /// The criterion bench ID (`group/name`).
+    pub id: &'static str,
+    /// The measurement; for `ik/batch_10k_ur5`, per pose of the batch.
+    pub timing: Timing,
+}
+
+/// The measured table, in bench-ID order.
+#[derive(Clone, Debug)]
+pub struct Speed {
+    /// One row per bench ID.
+    pub rows: Vec<SpeedRow>,
+}
+
+impl Speed {
+    /// Median ns of a bench ID, if it was measured.
+    pub fn ns(&self, id: &str) -> Option<f64> {
+        self.rows.iter().find(|r| r.id == id).map(|r| r.timing.ns)
+    }
+}
+
+/// The number of bench IDs [`run`] measures (for the progress bar).
+pub const COUNT: usize = 24;
+
+/// Measures every bench ID.
+pub fn run(budget: &Budget, progress: &ProgressBar) -> Result<Speed, ReportError> {
+    let mut rows = Vec::with_capacity(COUNT);
+    let mut record = |id: &'static str, timing: Timing| {
+        progress.set_message(id);
+        progress.inc(1);
+        rows.push(SpeedRow { id, timing });
+    };
+    let n = fx::INPUTS;
+
+    // compose/*: the same pairs in every representation (benches/benches/compose.rs).
+    let (a, b) = (fx::transforms(n, 21), fx::transforms(n, 22));
+    record(
+        "compose/dq",
+        measure(budget, n, |i| {
+            fx::compose_dq(black_box(&a[i]), black_box(&b[i]))
+        }),
+    );
+    let (am, bm): (Vec<_>, Vec<_>) = (
+        a.iter().map(fx::to_matrix4).collect(),
+        b.iter().map(fx::to_matrix4).collect(),
+    );
+    record(
+        "compose/matrix4",
+        measure(budget, n, |i| {
+            fx::compose_matrix4(black_box(&am[i]), black_box(&bm[i]))
+        }),
+    );
+    let (a34, b34): (Vec<_>, Vec<_>) = (
+        a.iter().map(|t| t.to_matrix3x4()).collect(),
+        b.iter().map(|t| t.to_matrix3x4()).collect(),
+    );
+    record(
+        "compose/isometry3x4",
+        measure(budget, n, |i| {
+            fx::compose_isometry3x4(black_box(&a34[i]), black_box(&b34[i]))
+        }),
+    );
+    let (aqt, bqt): (Vec<_>, Vec<_>) = (
+        a.iter().map(|t| t.to_rotation_translation()).collect(),
+        b.iter().map(|t| t.to_rotation_translation()).collect(),
+    );
+    record(
+        "compose/quat_trans",
+        measure(budget, n, |i| {
+            fx::compose_quat_trans(black_box(&aqt[i]), black_box(&bqt[i]))
+        }),
+    );
+    let (ai, bi): (Vec<_>, Vec<_>) = (
+        a.iter().map(fx::to_na_isometry3).collect(),
+        b.iter().map(fx::to_na_isometry3).collect(),
+    );
+    record(
+        "compose/na_isometry3",
+        measure(budget, n, |i| {
+            fx::compose_na_isometry3(black_box(&ai[i]), black_box(&bi[i]))
+        }),
+    );
+
+    // transform_point/* (benches/benches/transform_point.rs).
+    let (ts, ps) = (fx::transforms(n, 31), fx::points(n, 32));
+    record(
+        "transform_point/dq",
+        measure(budget, n, |i| {
+            fx::transform_point_dq(black_box(&ts[i]), black_box(&ps[i]))
+        }),
+    );
+    let ms: Vec<_> = ts.iter().map(fx::to_matrix4).collect();
+    record(
+        "transform_point/matrix4",
+        measure(budget, n, |i| {
+            fx::transform_point_matrix4(black_box(&ms[i]), black_box(&ps[i]))
+        }),
+    );
+    let m34: Vec<_> = ts.iter().map(|t| t.to_matrix3x4()).collect();
+    record(
+        "transform_point/isometry3x4",
+        measure(budget, n, |i| {
+            fx::transform_point_isometry3x4(black_box(&m34[i]), black_box(&ps[i]))
+        }),
+    );
+    let qt: Vec<_> = ts.iter().map(|t| t.to_rotation_translation()).collect();
+    record(
+        "transform_point/quat_trans",
+        measure(budget, n, |i| {
+            fx::transform_point_quat_trans(black_box(&qt[i]), black_box(&ps[i]))
+        }),
+    );
+    let iso: Vec<_> = ts.iter().map(fx::to_na_isometry3).collect();
+    record(
+        "transform_point/na_isometry3",
+        measure(budget, n, |i| {
+            fx::transform_point_na_isometry3(black_box(&iso[i]), black_box(&ps[i]))
+        }),
+    );
+
+    // renormalize/*: the cost of restoring the invariant after drift, on slightly perturbed
+    // transforms (so no branch sees an already-unit input).
+    let drifted: Vec<UnitDualQuaternion> = a
+        .iter()
+        .map(|t| UnitDualQuaternion::from_parts_unchecked(t.real().scale(1.0 + 1e-9), t.dual()))
+        .collect();
+    record(
+        "renormalize/dq",
+        measure(budget, n, |i| fx::renormalize_dq(black_box(&drifted[i]))),
+    );
+    let dqt: Vec<_> = aqt.iter().map(|(q, t)| (q.scale(1.0 + 1e-9), *t)).collect();
+    record(
+        "renormalize/quat_trans",
+        measure(budget, n, |i| {
+            fx::renormalize_quat_trans(black_box(&dqt[i]))
+        }),
+    );
+    let d34: Vec<_> = a34
+        .iter()
+        .map(|m| m.map(|row| row.map(|x| x * (1.0 + 1e-9))))
+        .collect();
+    record(
+        "renormalize/isometry3x4_gram_schmidt",
+        measure(budget, n, |i| {
+            fx::renormalize_isometry3x4(black_box(&d34[i]))
+        }),
+    );
+    let dm: Vec<Matrix4<f64>> = am.iter().map(|m| m * (1.0 + 1e-9)).collect();
+    record(
+        "renormalize/matrix4_gram_schmidt",
+        measure(budget, n, |i| fx::renormalize_matrix4(black_box(&dm[i]))),
+    );
+    record(
+        "renormalize/matrix4_svd",
+        measure(budget, n, |i| {
+            fx::renormalize_matrix4_svd(black_box(&dm[i]))
+        }),
+    );
+
+    // fk/* (benches/benches/fk.rs).
+    let arm = fx::ur_dh_chain(&UrGeometry::UR5)?;
+    let qs = fx::joint_vectors(n, 41);
+    record(
+        "fk/ur5_dq",
+        measure(budget, n, |i| arm.fk(black_box(&qs[i]))),
+    );
+    record(
+        "fk/ur5_matrix",
+        measure(budget, n, |i| arm.fk_matrix(black_box(&qs[i]))),
+    );
+    let mut poses = vec![UnitDualQuaternion::IDENTITY; arm.links().len()];
+    record(
+        "fk/ur5_all_links_dq",
+        measure(budget, n, |i| {
+            let done = arm.fk_all(black_box(&qs[i]), &mut poses);
+            black_box(&poses);
+            done
+        }),
+    );
+    let mut matrices = vec![Matrix4::identity(); arm.links().len()];
+    record(
+        "fk/ur5_all_links_matrix",
+        measure(budget, n, |i| {
+            let done = arm.fk_all_matrix(black_box(&qs[i]), &mut matrices);
+            black_box(&matrices);
+            done
+        }),
+    );
+
+    // ik/* (benches/benches/ik.rs and numeric_ik.rs).
+    let solver = fx::ur5_solver();
+    let targets = fx::ur5_poses(n, 11);
+    let seeds = fx::joint_vectors(n, 12);
+    record(
+        "ik/ur5_all_branches",
+        measure(budget, n, |i| {
+            solve_dh(&UrGeometry::UR5, black_box(&targets[i]), 0.0)
+        }),
+    );
+    record(
+        "ik/ur5_all_branches_checked",
+        measure(budget, n, |i| solver.solve(black_box(&targets[i]))),
+    );
+    record(
+        "ik/ur5_nearest_seed",
+        measure(budget, n, |i| {
+            solver.nearest(black_box(&targets[i]), &seeds[i], &[1.0; 6])
+        }),
+    );
+    let batch = fx::ur5_poses(BATCH_POSES, 13);
+    let mut out = vec![IkSolutions::new(); batch.len()];
+    let per_batch = measure(budget, 1, |_| {
+        solver.solve_batch(black_box(&batch), &mut out)
+    });
+    record(
+        "ik/batch_10k_ur5",
+        Timing {
+            ns: per_batch.ns / BATCH_POSES as f64,
+            spread: per_batch.spread,
+        },
+    );
+    let mut rng = SplitMix64::new(1);
+    let joints: Vec<[f64; 6]> = (0..n)
+        .map(|_| std::array::from_fn(|_| rng.uniform(-PI, PI)))
+        .collect();
+    let numeric_targets = joints
+        .iter()
+        .map(|q| arm.fk(q))
+        .collect::<Result<Vec<_>, _>>()?;
+    let ik = NumericIk::default();
+    let mut answer = [0.0; 6];
+    record(
+        "ik/numeric_ur5",
+        measure(budget, n, |i| {
+            ik.solve(&arm, black_box(&numeric_targets[i]), &[0.0; 6], &mut answer)
+        }),
+    );
+    Ok(Speed { rows })
+}
