@@ -8,12 +8,26 @@ use crate::error::CliError;
 use crate::fk::FkTask;
 use crate::ik::{IkOptions, IkTask, NumericTask};
 use crate::jsonl::{self, Format, LineTask};
+use crate::path::{PathOptions, PathOutput, parse_path_pose, plan};
 use crate::pose::{parse_numbers, parse_pose, parse_pose_ur};
 use ur_analytic::UrSolver;
 
 /// `dqk`: forward and inverse kinematics of robot arms, with dual quaternions.
 #[derive(Debug, Parser)]
-#[command(name = "dqk", version, about, long_about = None)]
+#[command(
+    name = "dqk",
+    version,
+    about,
+    long_about = None,
+    after_help = "Robots: the built-in UR models (ur3 ur3e ur5 ur5e ur10 ur10e ur16e ur20 ur30) or any URDF file.\n\
+Output is JSON (one object, or one line per --input line); --text prints tables.\n\
+Exit codes: 0 ok, 1 an input line or the computation failed, 2 bad arguments.\n\n\
+Examples:\n  \
+dqk fk --robot ur5 --joints 0.1,-1.2,1.3,-0.4,0.5,0.6\n  \
+dqk ik --robot ur5 --pose -0.5888,-0.2414,0.3674,0.7553,0.6136,-0.2295,-0.0174 --nearest\n  \
+dqk info --robot my_arm.urdf --text\n  \
+dqk path --robot ur5 --from 0.4,0.1,0.3,0,1,0,0 --to 0.4,-0.1,0.3,0,1,0,0 --urscript"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -26,20 +40,45 @@ enum Command {
     /// Inverse kinematics: tool pose → every joint solution (UR closed form; a numerical
     /// solver for other arms).
     Ik(IkArgs),
+    /// What the robot's chain is: frames, joints, limits, links, and which IK solver
+    /// answers and why (the extracted UR geometry, or the condition that failed).
+    Info(InfoArgs),
+    /// A Cartesian move between two poses (ScLERP), solved by IK on one continuous branch:
+    /// a joint trajectory as JSON Lines, a table, or a URScript program.
+    Path(PathArgs),
 }
 
 /// The robot and the frames of its chain.
 #[derive(Debug, Args)]
 struct RobotArgs {
-    /// A built-in model (ur3 ur3e ur5 ur5e ur10 ur10e ur16e ur20 ur30) or a URDF file path.
+    /// A built-in model (ur3 ur3e ur5 ur5e ur10 ur10e ur16e ur20 ur30) or a URDF file path,
+    /// e.g. `--robot ur5e` or `--robot ./my_arm.urdf`.
     #[arg(long, value_name = "ROBOT")]
     robot: String,
-    /// Base link of the chain [default: `base` when the robot has it, else the root link].
+    /// Base link of the chain [default: `base` when the robot has it, else the root link],
+    /// e.g. `--base base_link` (the ROS frame, `base` turned by π about z).
     #[arg(long, value_name = "LINK")]
     base: Option<String>,
-    /// Tip link of the chain [default: `tool0` when the robot has it, else the only leaf].
+    /// Tip link of the chain [default: `tool0` when the robot has it, else the only leaf],
+    /// e.g. `--tip flange`.
     #[arg(long, value_name = "LINK")]
     tip: Option<String>,
+    /// Where `package://NAME/...` mesh URIs of the URDF point (repeatable; else the folders
+    /// of ROS_PACKAGE_PATH), e.g. `--package ur_description=/opt/ros/share/ur_description`.
+    #[arg(long, value_name = "NAME=DIR", value_parser = parse_package)]
+    package: Vec<(String, std::path::PathBuf)>,
+}
+
+/// Parses `--package NAME=DIR`.
+fn parse_package(text: &str) -> Result<(String, std::path::PathBuf), String> {
+    match text.split_once('=') {
+        Some((name, dir)) if !name.is_empty() && !dir.is_empty() => {
+            Ok((name.to_owned(), std::path::PathBuf::from(dir)))
+        }
+        _ => Err(format!(
+            "expected NAME=DIR (a package name, `=`, its folder), got `{text}`"
+        )),
+    }
 }
 
 impl RobotArgs {
@@ -53,15 +92,21 @@ impl RobotArgs {
 struct FkArgs {
     #[command(flatten)]
     robot: RobotArgs,
-    /// Joint values in radians (metres for prismatic joints), comma-separated.
+    /// Joint values in radians (metres for prismatic joints), comma-separated,
+    /// e.g. `--joints 0,-1.5708,0,-1.5708,0,0`.
     #[arg(long, value_name = "q1,..,qn", allow_hyphen_values = true)]
     joints: Option<String>,
-    /// JSON Lines input, `-` for standard input: {"joints":[...]} per line.
+    /// JSON Lines input, `-` for standard input: {"joints":[...]} per line, e.g.
+    /// `--input joints.jsonl`.
     #[arg(long, value_name = "FILE|-")]
     input: Option<String>,
     /// Add "pose_ur":[x,y,z,rx,ry,rz] (rotation vector, as a UR controller shows poses).
     #[arg(long)]
     ur: bool,
+    /// Add "dual_quaternion":[rw,rx,ry,rz,dw,dx,dy,dz], the eight coefficients `dqk ik
+    /// --input` reads back (the thesis's record-pose file).
+    #[arg(long)]
+    dq: bool,
     /// Print a human-readable table instead of JSON.
     #[arg(long)]
     text: bool,
@@ -72,31 +117,97 @@ struct FkArgs {
 struct IkArgs {
     #[command(flatten)]
     robot: RobotArgs,
-    /// Target pose: translation (m) and unit quaternion w,x,y,z (norm within 1e-3 of 1).
+    /// Target pose: translation (m) and unit quaternion w,x,y,z (norm within 1e-3 of 1),
+    /// e.g. `--pose 0.3,0.2,0.4,0,1,0,0`.
     #[arg(long, value_name = "x,y,z,qw,qx,qy,qz", allow_hyphen_values = true)]
     pose: Option<String>,
-    /// Target pose as a UR controller gives it: translation (m) and rotation vector (rad).
+    /// Target pose as a UR controller gives it: translation (m) and rotation vector (rad),
+    /// e.g. `--pose-ur 0.3,0.2,0.4,3.1416,0,0`.
     #[arg(long, value_name = "x,y,z,rx,ry,rz", allow_hyphen_values = true)]
     pose_ur: Option<String>,
-    /// JSON Lines input, `-` for standard input: {"translation":[x,y,z],"rotation":[w,x,y,z]}
-    /// per line ({"pose_ur":[x,y,z,rx,ry,rz]} with --ur).
+    /// JSON Lines input, `-` for standard input: per line {"translation":[x,y,z],
+    /// "rotation":[w,x,y,z]}, or {"dual_quaternion":[rw,rx,ry,rz,dw,dx,dy,dz]}, or with
+    /// --ur {"pose_ur":[x,y,z,rx,ry,rz]}; e.g. `--input poses.jsonl`.
     #[arg(long, value_name = "FILE|-")]
     input: Option<String>,
     /// Sort solutions by joint distance to this configuration; its q6 is used at wrist
-    /// singularities.
+    /// singularities. E.g. `--seed 0,-1.57,1.57,0,1.57,0`.
     #[arg(long, value_name = "q1,..,q6", allow_hyphen_values = true)]
     seed: Option<String>,
     /// Print only the solution nearest the seed (zeros without --seed), each joint at its
     /// 2π variant within the limits nearest the seed.
     #[arg(long, conflicts_with = "all_turns")]
     nearest: bool,
-    /// Print every 2π variant of every solution within the joint limits.
+    /// Print every 2π variant of every solution within the joint limits (up to 2⁶ per
+    /// branch with UR's ±2π limits).
     #[arg(long)]
     all_turns: bool,
     /// Input lines carry "pose_ur":[x,y,z,rx,ry,rz] instead of translation and rotation.
     #[arg(long)]
     ur: bool,
     /// Print a human-readable table instead of JSON.
+    #[arg(long)]
+    text: bool,
+}
+
+#[derive(Debug, Args)]
+struct InfoArgs {
+    #[command(flatten)]
+    robot: RobotArgs,
+    /// Print readable text instead of JSON.
+    #[arg(long)]
+    text: bool,
+}
+
+#[derive(Debug, Args)]
+struct PathArgs {
+    #[command(flatten)]
+    robot: RobotArgs,
+    /// Start pose: x,y,z,qw,qx,qy,qz (quaternion) or x,y,z,rx,ry,rz (UR rotation vector),
+    /// e.g. `--from 0.4,0.1,0.3,0,1,0,0`.
+    #[arg(long, value_name = "POSE", allow_hyphen_values = true)]
+    from: String,
+    /// End pose, in either form of --from, e.g. `--to 0.4,-0.1,0.3,3.14159,0,0`.
+    #[arg(long, value_name = "POSE", allow_hyphen_values = true)]
+    to: String,
+    /// Interpolation steps: the path has N+1 waypoints (1 to 100000), e.g. `--steps 100`.
+    #[arg(long, value_name = "N", default_value_t = 50)]
+    steps: usize,
+    /// The configuration the start is chosen nearest to (zeros without it), e.g.
+    /// `--seed 0,-1.57,1.57,-1.57,-1.57,0`; the numerical solver starts from it.
+    #[arg(long, value_name = "q1,..,qn", allow_hyphen_values = true)]
+    seed: Option<String>,
+    /// Stop when a joint would move more than this between waypoints (radians; a
+    /// singularity or a branch change), e.g. `--max-step 0.1`.
+    #[arg(long, value_name = "RAD", default_value_t = 0.25)]
+    max_step: f64,
+    /// Print a URScript program `def dqk_path(): movej(...) ... end` instead of JSON Lines.
+    #[arg(long, conflicts_with = "text")]
+    urscript: bool,
+    /// URScript joint acceleration a (rad/s²), e.g. `--acceleration 0.5`.
+    #[arg(
+        long,
+        value_name = "RAD/S2",
+        default_value_t = 1.4,
+        requires = "urscript"
+    )]
+    acceleration: f64,
+    /// URScript joint speed v (rad/s), e.g. `--velocity 0.3`.
+    #[arg(
+        long,
+        value_name = "RAD/S",
+        default_value_t = 1.05,
+        requires = "urscript"
+    )]
+    velocity: f64,
+    /// URScript blend radius r (m) between waypoints [default: 0, stop at each], e.g.
+    /// `--blend 0.002`.
+    #[arg(long, value_name = "M", default_value_t = 0.0, requires = "urscript")]
+    blend: f64,
+    /// Add "pose_ur":[x,y,z,rx,ry,rz] to each waypoint.
+    #[arg(long)]
+    ur: bool,
+    /// Print a readable table instead of JSON Lines.
     #[arg(long)]
     text: bool,
 }
@@ -146,6 +257,8 @@ where
     let result = match cli.command {
         Command::Fk(args) => run_fk(&args, stdin, stdout, stderr),
         Command::Ik(args) => run_ik(&args, stdin, stdout, stderr),
+        Command::Info(args) => run_info(&args, stdout),
+        Command::Path(args) => run_path(&args, stdout),
     };
     match result {
         Ok(code) => code,
@@ -168,7 +281,7 @@ fn run_fk(
     stderr: &mut dyn Write,
 ) -> Result<u8, CliError> {
     let chain = args.robot.load()?;
-    let mut task = FkTask::new(chain, args.ur);
+    let mut task = FkTask::new(chain, args.ur).with_dual_quaternion(args.dq);
     let format = format_of(args.text);
     if let Some(joints) = &args.joints {
         let q = parse_numbers(joints, "--joints").map_err(CliError::Usage)?;
@@ -250,9 +363,83 @@ fn run_ik(
     }
 }
 
+fn run_info(args: &InfoArgs, stdout: &mut dyn Write) -> Result<u8, CliError> {
+    let chain = args.robot.load()?;
+    let info = crate::info::ChainInfo::new(&args.robot.robot, &chain);
+    let mut out = Vec::with_capacity(4096);
+    if args.text {
+        info.write_text(&mut out)
+    } else {
+        info.write_json(&mut out).map(|()| out.push(b'\n'))
+    }
+    .map_err(CliError::stdout)?;
+    stdout.write_all(&out).map_err(CliError::stdout)?;
+    stdout.flush().map_err(CliError::stdout)?;
+    Ok(0)
+}
+
+fn run_path(args: &PathArgs, stdout: &mut dyn Write) -> Result<u8, CliError> {
+    let from = parse_path_pose(&args.from, "--from").map_err(CliError::Usage)?;
+    let to = parse_path_pose(&args.to, "--to").map_err(CliError::Usage)?;
+    let seed = match &args.seed {
+        Some(text) => Some(parse_numbers(text, "--seed").map_err(CliError::Usage)?),
+        None => None,
+    };
+    for (value, flag) in [
+        (args.acceleration, "--acceleration"),
+        (args.velocity, "--velocity"),
+    ] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(CliError::Usage(format!(
+                "{flag}: expected a positive number, got {value}"
+            )));
+        }
+    }
+    if !(args.blend.is_finite() && args.blend >= 0.0) {
+        return Err(CliError::Usage(format!(
+            "--blend: expected a radius of 0 or more metres, got {}",
+            args.blend
+        )));
+    }
+    let chain = args.robot.load()?;
+    if args.urscript && chain.dof() != 6 {
+        return Err(CliError::Usage(format!(
+            "--urscript: a UR program moves six joints; the chain {} -> {} has {}",
+            chain.base_link(),
+            chain.tip_link(),
+            chain.dof()
+        )));
+    }
+    let options = PathOptions {
+        steps: args.steps,
+        seed,
+        max_step: args.max_step,
+    };
+    let path = plan(&chain, &from, &to, &options).map_err(CliError::Usage)?;
+    let format = if args.urscript {
+        PathOutput::UrScript {
+            acceleration: args.acceleration,
+            velocity: args.velocity,
+            blend: args.blend,
+        }
+    } else if args.text {
+        PathOutput::Text
+    } else {
+        PathOutput::Json { with_ur: args.ur }
+    };
+    let mut out = Vec::with_capacity(256 * (path.waypoints.len() + 1));
+    path.write(&mut out, format).map_err(CliError::stdout)?;
+    stdout.write_all(&out).map_err(CliError::stdout)?;
+    stdout.flush().map_err(CliError::stdout)?;
+    match path.stop {
+        None => Ok(0),
+        Some(stop) => Err(CliError::Failed(stop.to_string())),
+    }
+}
+
 /// The `--input FILE|-` mode shared by every subcommand.
-fn run_input(
-    task: &mut dyn LineTask,
+fn run_input<T: LineTask + Clone + Send + Sync>(
+    task: &mut T,
     input: Option<&str>,
     stdin: &mut dyn BufRead,
     stdout: &mut dyn Write,

@@ -31,6 +31,7 @@ pub(crate) const DECIMALS: usize = 9;
 pub struct FkTask {
     chain: Chain,
     with_ur: bool,
+    with_dual_quaternion: bool,
     pose: UnitDualQuaternion,
 }
 
@@ -46,8 +47,31 @@ impl FkTask {
         Self {
             chain,
             with_ur,
+            with_dual_quaternion: false,
             pose: UnitDualQuaternion::IDENTITY,
         }
+    }
+
+    /// The same task, adding `"dual_quaternion":[rw,rx,ry,rz,dw,dx,dy,dz]` (the eight
+    /// coefficients, sign chosen with `rw ≥ 0`) to the answers when `on` — the form
+    /// `dqk ik --input` reads back.
+    ///
+    /// ```
+    /// use dqk::jsonl::LineTask;
+    /// let arm = dqk::robot::load("ur3", None, None).unwrap();
+    /// let mut task = dqk::fk::FkTask::new(arm, false).with_dual_quaternion(true);
+    /// task.compute(&[0.0; 6]).unwrap();
+    /// let mut out = Vec::new();
+    /// task.write_json(&mut out).unwrap();
+    /// let answer: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    /// let coefficients: Vec<f64> = serde_json::from_value(answer["dual_quaternion"].clone()).unwrap();
+    /// let back = dqk::pose::pose_from_dual_quaternion(coefficients.try_into().unwrap()).unwrap();
+    /// assert!(back.distance(task.pose()).1 < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn with_dual_quaternion(mut self, on: bool) -> Self {
+        self.with_dual_quaternion = on;
+        self
     }
 
     /// Computes the tip pose of `joints` (one value per moving joint, finite).
@@ -98,20 +122,34 @@ struct FkJson {
     rotation: [f64; 4],
     #[serde(skip_serializing_if = "Option::is_none")]
     pose_ur: Option<[f64; 6]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dual_quaternion: Option<[f64; 8]>,
 }
 
-/// Translation, sign-canonical rotation `[w, x, y, z]` and (when asked) the UR form.
-fn pose_parts(pose: &UnitDualQuaternion, with_ur: bool) -> FkJson {
+/// Translation, sign-canonical rotation `[w, x, y, z]` and (when asked) the UR form and
+/// the eight dual-quaternion coefficients (with the rotation's sign).
+fn pose_parts(pose: &UnitDualQuaternion, with_ur: bool, with_dq: bool) -> FkJson {
     let t = pose.translation();
     let rotation = pose.rotation().canonical().to_array();
     let pose_ur = with_ur.then(|| {
         let r = rotation_vector(pose);
         [t[0], t[1], t[2], r[0], r[1], r[2]]
     });
+    let dual_quaternion = with_dq.then(|| {
+        let sign = if pose.real().to_array() == rotation {
+            1.0
+        } else {
+            -1.0
+        };
+        let [rw, rx, ry, rz] = pose.real().to_array().map(|c| sign * c);
+        let [dw, dx, dy, dz] = pose.dual().to_array().map(|c| sign * c);
+        [rw, rx, ry, rz, dw, dx, dy, dz]
+    });
     FkJson {
         translation: t,
         rotation,
         pose_ur,
+        dual_quaternion,
     }
 }
 
@@ -138,7 +176,10 @@ impl LineTask for FkTask {
     }
 
     fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
-        serde_json::to_writer(out, &pose_parts(&self.pose, self.with_ur))?;
+        serde_json::to_writer(
+            out,
+            &pose_parts(&self.pose, self.with_ur, self.with_dual_quaternion),
+        )?;
         Ok(())
     }
 
@@ -165,7 +206,7 @@ impl LineTask for FkTask {
     }
 
     fn write_text(&self, out: &mut Vec<u8>, line: Option<usize>) -> std::io::Result<()> {
-        let parts = pose_parts(&self.pose, self.with_ur);
+        let parts = pose_parts(&self.pose, self.with_ur, self.with_dual_quaternion);
         if let Some(n) = line {
             write!(out, "{n:>8}")?;
         }

@@ -201,7 +201,7 @@ fn distance2(a: &[f64; 6], b: &[f64; 6]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
-fn sign_str(s: Sign) -> &'static str {
+pub(crate) fn sign_str(s: Sign) -> &'static str {
     match s {
         Sign::Positive => "+",
         Sign::Negative => "-",

@@ -1,11 +1,13 @@
 //! The JSON Lines driver every `--input` subcommand shares: one output line per input line,
-//! in order, streamed (one reused line buffer, buffered output, constant memory).
+//! in order, streamed in chunks answered in parallel (bounded memory, buffered output).
 //!
 //! A line that cannot be answered — not JSON, a missing key, a wrong count, a non-unit
 //! quaternion, an empty line — is answered with `{"error":"line N: ..."}` on its own output
 //! line and the run goes on; the caller ends with exit code 1 when any line failed.
 
 use std::io::{BufRead, Write};
+
+use rayon::prelude::*;
 
 use crate::error::CliError;
 
@@ -34,6 +36,7 @@ pub enum Format {
 /// use dqk::jsonl::{Format, LineTask, run_lines};
 /// use std::io::Write;
 /// /// Doubles `{"x": number}`.
+/// #[derive(Clone)]
 /// struct Double(f64);
 /// impl LineTask for Double {
 ///     fn answer_line(&mut self, line: &str) -> Result<(), String> {
@@ -108,6 +111,10 @@ pub struct RunSummary {
 /// flushes `out`. Line breaks may be `\n` or `\r\n`; a last line without a break counts.
 /// Whitespace-only lines are answered with an error line (one output line per input line).
 ///
+/// The input is read in chunks of [`CHUNK_LINES`] lines; the lines of a chunk are answered
+/// in parallel (rayon, one clone of `task` per worker) into per-line buffers, which are then
+/// written in input order. Memory stays bounded by one chunk, whatever the input's length.
+///
 /// # Errors
 /// [`CliError::Io`] when reading or writing fails; line errors are not errors of the run
 /// (they are counted in the [`RunSummary`]).
@@ -115,6 +122,7 @@ pub struct RunSummary {
 /// ```
 /// # use dqk::jsonl::{Format, LineTask, run_lines};
 /// # use std::io::Write;
+/// # #[derive(Clone)]
 /// # struct Echo;
 /// # impl LineTask for Echo {
 /// #     fn answer_line(&mut self, _: &str) -> Result<(), String> { Ok(()) }
@@ -127,61 +135,186 @@ pub struct RunSummary {
 /// assert_eq!((s.lines, s.failed), (3, 1));
 /// assert_eq!(String::from_utf8(out).unwrap().lines().count(), 3);
 /// ```
-pub fn run_lines<T: LineTask + ?Sized>(
+pub fn run_lines<T: LineTask + Clone + Send + Sync>(
     task: &mut T,
     mut input: impl BufRead,
     mut out: impl Write,
     format: Format,
 ) -> Result<RunSummary, CliError> {
     let mut summary = RunSummary::default();
-    let mut line_in = Vec::with_capacity(256);
-    let mut line_out = Vec::with_capacity(FLUSH_AT + 4096);
+    let mut pending = Vec::with_capacity(FLUSH_AT + 4096);
     if format == Format::Text {
-        task.write_text_header(&mut line_out, true)
+        task.write_text_header(&mut pending, true)
             .map_err(CliError::stdout)?;
     }
-    loop {
-        line_in.clear();
-        let read = input
-            .read_until(b'\n', &mut line_in)
-            .map_err(|source| CliError::Io {
-                what: format!("cannot read input line {}", summary.lines + 1),
-                source,
-            })?;
-        if read == 0 {
-            break;
+    // Two chunks: while one is answered in parallel, the other's answers are written and
+    // the next lines are read into it.
+    let mut current = Chunk::default();
+    let mut previous = Chunk::default();
+    let mut read_lines = current.read(&mut input, 0)?;
+    let mut at_end = current.filled < CHUNK_LINES;
+    while current.filled > 0 || previous.filled > 0 {
+        let shared: &T = task;
+        let mut answered = Ok(());
+        let io = rayon::in_place_scope(|scope| {
+            // The answers run on the pool; this thread does the reading and writing.
+            let current = &mut current;
+            let answered = &mut answered;
+            scope.spawn(move |_| *answered = current.answer(shared, format));
+            previous.write(&mut out, &mut pending, &mut summary)?;
+            if at_end {
+                previous.filled = 0;
+            } else {
+                read_lines = previous.read(&mut input, read_lines)?;
+                at_end = previous.filled < CHUNK_LINES;
+            }
+            Ok::<(), CliError>(())
+        });
+        answered.map_err(CliError::stdout)?;
+        io?;
+        std::mem::swap(&mut current, &mut previous);
+    }
+    out.write_all(&pending).map_err(CliError::stdout)?;
+    out.flush().map_err(CliError::stdout)?;
+    Ok(summary)
+}
+
+/// Lines read and answered together (in parallel) before their answers are written.
+pub const CHUNK_LINES: usize = 1024;
+
+/// Chunks shorter than this are answered on one thread (no pool work for a handful of
+/// lines).
+const PARALLEL_FROM: usize = 64;
+
+/// Lines one parallel job answers with one clone of the task.
+const LINES_PER_JOB: usize = 64;
+
+/// Up to [`CHUNK_LINES`] input lines and their answers; the buffers are reused.
+#[derive(Default)]
+struct Chunk {
+    slots: Vec<Slot>,
+    /// How many slots hold lines of the current chunk.
+    filled: usize,
+}
+
+impl Chunk {
+    /// Reads up to [`CHUNK_LINES`] lines, numbered after `lines_before`; returns the number
+    /// of lines read so far in total.
+    fn read(&mut self, input: &mut impl BufRead, lines_before: usize) -> Result<usize, CliError> {
+        self.filled = 0;
+        while self.filled < CHUNK_LINES {
+            if self.slots.len() == self.filled {
+                self.slots.push(Slot::default());
+            }
+            let Some(slot) = self.slots.get_mut(self.filled) else {
+                break;
+            };
+            slot.input.clear();
+            let number = lines_before + self.filled + 1;
+            let read = input
+                .read_until(b'\n', &mut slot.input)
+                .map_err(|source| CliError::Io {
+                    what: format!("cannot read input line {number}"),
+                    source,
+                })?;
+            if read == 0 {
+                break;
+            }
+            slot.number = number;
+            self.filled += 1;
         }
-        summary.lines += 1;
-        let number = summary.lines;
-        let result = match std::str::from_utf8(trim_line_break(&line_in)) {
+        Ok(lines_before + self.filled)
+    }
+
+    fn lines(&mut self) -> &mut [Slot] {
+        self.slots.get_mut(..self.filled).unwrap_or_default()
+    }
+
+    /// Answers every line, in parallel jobs of [`LINES_PER_JOB`] lines, each job with its
+    /// own clone of `task`.
+    fn answer<T: LineTask + Clone + Send + Sync>(
+        &mut self,
+        task: &T,
+        format: Format,
+    ) -> std::io::Result<()> {
+        let answer_all = |task: &mut T, part: &mut [Slot]| -> std::io::Result<()> {
+            for slot in part {
+                slot.answer(task, format)?;
+            }
+            Ok(())
+        };
+        let lines = self.lines();
+        if lines.is_empty() {
+            Ok(())
+        } else if lines.len() < PARALLEL_FROM {
+            answer_all(&mut task.clone(), lines)
+        } else {
+            lines
+                .par_chunks_mut(LINES_PER_JOB)
+                .try_for_each_init(|| task.clone(), answer_all)
+        }
+    }
+
+    /// Appends the answers in order to `pending` (written out in [`FLUSH_AT`] pieces) and
+    /// counts the failed lines.
+    fn write(
+        &mut self,
+        out: &mut impl Write,
+        pending: &mut Vec<u8>,
+        summary: &mut RunSummary,
+    ) -> Result<(), CliError> {
+        for slot in self.lines().iter() {
+            summary.lines += 1;
+            if slot.failed {
+                summary.failed += 1;
+                summary.first_failure.get_or_insert(slot.number);
+            }
+            pending.extend_from_slice(&slot.output);
+            if pending.len() >= FLUSH_AT {
+                out.write_all(pending).map_err(CliError::stdout)?;
+                pending.clear();
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One input line of a chunk and its answer.
+#[derive(Default)]
+struct Slot {
+    /// 1-based number of the line in the input.
+    number: usize,
+    input: Vec<u8>,
+    output: Vec<u8>,
+    failed: bool,
+}
+
+impl Slot {
+    /// Answers the line into `output` (the answer, or its error line).
+    fn answer<T: LineTask + ?Sized>(
+        &mut self,
+        task: &mut T,
+        format: Format,
+    ) -> std::io::Result<()> {
+        self.output.clear();
+        let result = match std::str::from_utf8(trim_line_break(&self.input)) {
             Err(e) => Err(format!("not UTF-8 text ({e})")),
             Ok(text) if text.trim().is_empty() => {
                 Err("empty line (expected a JSON object)".to_owned())
             }
             Ok(text) => task.answer_line(text),
         };
+        self.failed = result.is_err();
         match (result, format) {
             (Ok(()), Format::Json) => {
-                task.write_json(&mut line_out).map_err(CliError::stdout)?;
-                line_out.push(b'\n');
+                task.write_json(&mut self.output)?;
+                self.output.push(b'\n');
             }
-            (Ok(()), Format::Text) => task
-                .write_text(&mut line_out, Some(number))
-                .map_err(CliError::stdout)?,
-            (Err(message), _) => {
-                summary.failed += 1;
-                summary.first_failure.get_or_insert(number);
-                write_error_line(&mut line_out, number, &message, format);
-            }
+            (Ok(()), Format::Text) => task.write_text(&mut self.output, Some(self.number))?,
+            (Err(message), _) => write_error_line(&mut self.output, self.number, &message, format),
         }
-        if line_out.len() >= FLUSH_AT {
-            out.write_all(&line_out).map_err(CliError::stdout)?;
-            line_out.clear();
-        }
+        Ok(())
     }
-    out.write_all(&line_out).map_err(CliError::stdout)?;
-    out.flush().map_err(CliError::stdout)?;
-    Ok(summary)
 }
 
 /// Answers are collected in one buffer and written out when it holds this many bytes.

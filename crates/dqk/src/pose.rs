@@ -177,33 +177,87 @@ pub fn parse_pose_ur(text: &str) -> Result<UnitDualQuaternion, String> {
     }
 }
 
-/// The pose of an `ik` input line: `{"translation":[x,y,z],"rotation":[w,x,y,z]}`, or with
-/// `ur_input` `{"pose_ur":[x,y,z,rx,ry,rz]}` (other keys ignored either way).
+/// The pose of an `ik` input line, in the first of these forms the line has (other keys
+/// are ignored):
+/// - `{"dual_quaternion":[rw,rx,ry,rz,dw,dx,dy,dz]}`: the eight coefficients of the unit dual
+///   quaternion `r + ε d` (the thesis's record file), validated as a rigid transform by
+///   [`pose_from_dual_quaternion`];
+/// - with `ur_input`, `{"pose_ur":[x,y,z,rx,ry,rz]}`;
+/// - `{"translation":[x,y,z],"rotation":[w,x,y,z]}`.
 pub(crate) fn parse_pose_line(line: &str, ur_input: bool) -> Result<UnitDualQuaternion, String> {
+    let parsed: PoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
+    if let Some(coefficients) = parsed.dual_quaternion {
+        return pose_from_dual_quaternion(coefficients);
+    }
     if ur_input {
-        let parsed: UrPoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
-        let [x, y, z, rx, ry, rz] = parsed.pose_ur;
-        pose_from_rotation_vector([x, y, z], [rx, ry, rz])
-    } else {
-        let parsed: QuaternionPoseLine = serde_json::from_str(line).map_err(|e| e.to_string())?;
-        pose_from_quaternion(parsed.translation, parsed.rotation)
+        let [x, y, z, rx, ry, rz] = parsed
+            .pose_ur
+            .ok_or("missing `pose_ur` (or `dual_quaternion`) ([x,y,z,rx,ry,rz] with --ur)")?;
+        return pose_from_rotation_vector([x, y, z], [rx, ry, rz]);
+    }
+    match (parsed.translation, parsed.rotation) {
+        (Some(t), Some(r)) => pose_from_quaternion(t, r),
+        (None, _) => Err(
+            "missing `translation` (expected {\"translation\":[x,y,z],\"rotation\":[w,x,y,z]} or {\"dual_quaternion\":[8 numbers]})"
+                .to_owned(),
+        ),
+        (Some(_), None) => Err("missing `rotation` ([w,x,y,z])".to_owned()),
     }
 }
 
-/// An input line `{"translation":[x,y,z],"rotation":[w,x,y,z]}` (other keys ignored).
-#[derive(serde::Deserialize)]
-pub(crate) struct QuaternionPoseLine {
-    #[serde(deserialize_with = "translation3")]
-    pub(crate) translation: [f64; 3],
-    #[serde(deserialize_with = "rotation4")]
-    pub(crate) rotation: [f64; 4],
+/// How far the eight coefficients of an input dual quaternion may be from a rigid transform
+/// (`|r| − 1` and `r · d`) before they are rejected; within this they are projected onto
+/// the nearest one. The same slack as [`QUATERNION_TOLERANCE`].
+pub const DUAL_QUATERNION_TOLERANCE: f64 = QUATERNION_TOLERANCE;
+
+/// The pose of the dual-quaternion coefficients `[rw, rx, ry, rz, dw, dx, dy, dz]`
+/// (`r + ε d` with `d = ½ t r`), validated as a rigid transform: finite, `|r|` within
+/// [`DUAL_QUATERNION_TOLERANCE`] of 1 and `r · d` within it of 0; then normalised.
+///
+/// # Errors
+/// A message saying which condition fails and by how much.
+///
+/// ```
+/// use dq_core::{Quaternion, UnitDualQuaternion};
+/// use dqk::pose::pose_from_dual_quaternion;
+/// let pose = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_z(0.3), [0.1, 0.2, 0.3]);
+/// let [r, d] = [pose.real().to_array(), pose.dual().to_array()];
+/// let coefficients = [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]];
+/// let back = pose_from_dual_quaternion(coefficients).unwrap();
+/// let (angle, distance) = back.distance(pose);
+/// assert!(angle < 1e-15 && distance < 1e-15);
+/// // r · d = 0.5: not a rigid transform.
+/// assert!(pose_from_dual_quaternion([1.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0]).is_err());
+/// ```
+pub fn pose_from_dual_quaternion(coefficients: [f64; 8]) -> Result<UnitDualQuaternion, String> {
+    let [rw, rx, ry, rz, dw, dx, dy, dz] = coefficients;
+    let dq = dq_core::DualQuaternion::new(
+        Quaternion::new(rw, rx, ry, rz),
+        Quaternion::new(dw, dx, dy, dz),
+    );
+    UnitDualQuaternion::try_from_dual(dq, DUAL_QUATERNION_TOLERANCE).map_err(|e| match e {
+        dq_core::DqError::NotRigidDual {
+            real_norm_error,
+            real_dot_dual,
+            tolerance,
+        } => format!(
+            "dual_quaternion: not a rigid transform (|real| - 1 = {real_norm_error:.3e}, real · dual = {real_dot_dual:.3e}; each must be within {tolerance:e})"
+        ),
+        other => format!("dual_quaternion: {other}"),
+    })
 }
 
-/// An input line `{"pose_ur":[x,y,z,rx,ry,rz]}` (other keys ignored).
+/// An `ik` input line: any of the pose forms (other keys ignored).
 #[derive(serde::Deserialize)]
-pub(crate) struct UrPoseLine {
-    #[serde(deserialize_with = "pose_ur6")]
-    pub(crate) pose_ur: [f64; 6],
+pub(crate) struct PoseLine {
+    #[serde(default, deserialize_with = "translation3")]
+    pub(crate) translation: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "rotation4")]
+    pub(crate) rotation: Option<[f64; 4]>,
+    #[serde(default, deserialize_with = "pose_ur6")]
+    pub(crate) pose_ur: Option<[f64; 6]>,
+    #[serde(default, deserialize_with = "dual_quaternion8")]
+    pub(crate) dual_quaternion: Option<[f64; 8]>,
 }
 
 /// An input line `{"joints":[q1,...]}` (other keys ignored).
@@ -212,14 +266,19 @@ pub(crate) struct JointsLine {
     pub(crate) joints: Vec<f64>,
 }
 
-fn translation3<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+fn translation3<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f64; 3]>, D::Error> {
     d.deserialize_seq(FixedNumbers::<3>("translation"))
+        .map(Some)
 }
-fn rotation4<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 4], D::Error> {
-    d.deserialize_seq(FixedNumbers::<4>("rotation"))
+fn rotation4<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f64; 4]>, D::Error> {
+    d.deserialize_seq(FixedNumbers::<4>("rotation")).map(Some)
 }
-fn pose_ur6<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 6], D::Error> {
-    d.deserialize_seq(FixedNumbers::<6>("pose_ur"))
+fn pose_ur6<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f64; 6]>, D::Error> {
+    d.deserialize_seq(FixedNumbers::<6>("pose_ur")).map(Some)
+}
+fn dual_quaternion8<'de, D: Deserializer<'de>>(d: D) -> Result<Option<[f64; 8]>, D::Error> {
+    d.deserialize_seq(FixedNumbers::<8>("dual_quaternion"))
+        .map(Some)
 }
 
 /// Reads a JSON array of exactly `N` numbers into a stack array, naming the key in errors.
