@@ -730,6 +730,26 @@ impl CollisionModel {
     }
 }
 
+impl std::fmt::Debug for CollisionModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CollisionModel")
+            .field("robot", &self.robot_name)
+            .field("mode", &self.mode)
+            .field(
+                "objects",
+                &self
+                    .objects
+                    .iter()
+                    .map(|o| o.name.as_str())
+                    .collect::<Vec<_>>(),
+            )
+            .field("parts", &self.parts.len())
+            .field("tested_pairs", &self.pairs.len())
+            .field("padding", &self.padding)
+            .finish()
+    }
+}
+
 /// The geometry of one URDF collision element, meshes loaded and scaled.
 fn urdf_geometry(
     link: &str,
