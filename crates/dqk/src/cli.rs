@@ -179,7 +179,12 @@ struct PathArgs {
     seed: Option<String>,
     /// Stop when a joint would move more than this between waypoints (radians; a
     /// singularity or a branch change), e.g. `--max-step 0.1`.
-    #[arg(long, value_name = "RAD", default_value_t = 0.25)]
+    #[arg(
+        long,
+        value_name = "RAD",
+        default_value_t = 0.25,
+        allow_hyphen_values = true
+    )]
     max_step: f64,
     /// Print a URScript program `def dqk_path(): movej(...) ... end` instead of JSON Lines.
     #[arg(long, conflicts_with = "text")]
@@ -202,7 +207,13 @@ struct PathArgs {
     velocity: f64,
     /// URScript blend radius r (m) between waypoints [default: 0, stop at each], e.g.
     /// `--blend 0.002`.
-    #[arg(long, value_name = "M", default_value_t = 0.0, requires = "urscript")]
+    #[arg(
+        long,
+        value_name = "M",
+        default_value_t = 0.0,
+        allow_hyphen_values = true,
+        requires = "urscript"
+    )]
     blend: f64,
     /// Add "pose_ur":[x,y,z,rx,ry,rz] to each waypoint.
     #[arg(long)]

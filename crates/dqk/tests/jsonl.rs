@@ -201,3 +201,133 @@ fn streams_100000_ik_lines_in_order() {
     assert_eq!(run.stdout.lines().count(), N as usize);
     eprintln!("100000 ik lines answered in {took:?}");
 }
+
+#[test]
+fn order_is_kept_across_parallel_chunks_with_error_lines_at_the_seams() {
+    // Several chunks (1024 lines each) with failing lines at and around the chunk seams.
+    const N: u64 = 5000;
+    let bad = [1_u64, 1023, 1024, 1025, 2048, 3073, 4999, 5000];
+    let chain = dqk::robot::load("ur5", None, None).expect("built-in");
+    let mut input = String::new();
+    for k in 1..=N {
+        if bad.contains(&k) {
+            input.push_str("{\"joints\":[1,2]}\n");
+        } else {
+            input.push_str(&format!("{{\"joints\":{:?}}}\n", streaming_joints(k)));
+        }
+    }
+    let run = dqk(&["fk", "--robot", "ur5", "--input", "-"], &input);
+    assert_eq!(run.code, 1);
+    let lines = run.json_lines();
+    assert_eq!(lines.len(), N as usize);
+    for (k, line) in (1..=N).zip(&lines) {
+        if bad.contains(&k) {
+            let e = line["error"].as_str().unwrap_or("");
+            assert!(e.starts_with(&format!("line {k}: ")), "{e}");
+        } else {
+            let want = chain.fk(&streaming_joints(k)).expect("six joints");
+            assert!(max_diff(&numbers(&line["translation"]), &want.translation()) < 1e-15);
+        }
+    }
+    assert!(
+        run.stderr.contains(&format!(
+            "{} of {N} input lines failed (first: line 1)",
+            bad.len()
+        )),
+        "{}",
+        run.stderr
+    );
+}
+
+#[test]
+fn thesis_recipe_recorded_dual_quaternions_run_through_ik() {
+    // Record: fk --dq writes the eight coefficients of each pose ...
+    let recorded: Vec<[f64; 6]> = (0..20).map(streaming_joints).collect();
+    let joints: String = recorded
+        .iter()
+        .map(|q| format!("{{\"joints\":{q:?}}}\n"))
+        .collect();
+    let fk = dqk(&["fk", "--robot", "ur3", "--input", "-", "--dq"], &joints);
+    assert_eq!(fk.code, 0, "{}", fk.stderr);
+    // ... keep only them (as a file of coefficients) ...
+    let file: String = fk
+        .json_lines()
+        .iter()
+        .map(|l| format!("{{\"dual_quaternion\":{}}}\n", l["dual_quaternion"]))
+        .collect();
+    // ... and run them: each pose's solutions contain the recorded joints.
+    let ik = dqk(&["ik", "--robot", "ur3", "--input", "-"], &file);
+    assert_eq!(ik.code, 0, "{}", ik.stderr);
+    for (line, q) in ik.json_lines().iter().zip(&recorded) {
+        let found = line["solutions"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .any(|s| max_diff(&numbers(&s["joints"]), q) < 1e-9);
+        assert!(found, "{q:?} not in {line}");
+    }
+    // The one nearest the previous configuration is the recorded one.
+    let seed = csv(&recorded[3]);
+    let one_line: String = file.lines().nth(3).unwrap_or_default().to_owned();
+    let nearest = dqk(
+        &[
+            "ik",
+            "--robot",
+            "ur3",
+            "--input",
+            "-",
+            "--nearest",
+            "--seed",
+            &seed,
+        ],
+        &one_line,
+    );
+    let solutions = nearest.json_lines()[0]["solutions"].clone();
+    assert!(max_diff(&numbers(&solutions[0]["joints"]), &recorded[3]) < 1e-9);
+}
+
+#[test]
+fn dual_quaternion_lines_are_validated_as_rigid_transforms() {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    let input = [
+        // r = Rz(π/2), t = (0.2, 0, 0.3): d = ½ t r = ½ (−0.3h, 0.2h, −0.2h, 0.3h).
+        format!(
+            "{{\"dual_quaternion\":[{h},0,0,{h},{},{},{},{}]}}",
+            -0.15 * h,
+            0.1 * h,
+            -0.1 * h,
+            0.15 * h
+        ),
+        "{\"dual_quaternion\":[1,0,0,0,0.5,0,0,0]}".to_owned(), // real · dual = 0.5
+        "{\"dual_quaternion\":[1.01,0,0,0,0,0,0,0]}".to_owned(), // |real| off by 1e-2
+        "{\"dual_quaternion\":[1.0001,0,0,0,0,0,0,0.1]}".to_owned(), // within 1e-3: normalised
+        "{\"dual_quaternion\":[1,0,0,0,0,0,0]}".to_owned(),     // seven numbers
+        "{\"dual_quaternion\":[0,0,0,0,0,0,0,0]}".to_owned(),   // zero
+    ]
+    .join("\n");
+    let run = dqk(&["ik", "--robot", "ur5", "--input", "-"], &input);
+    assert_eq!(run.code, 1);
+    let lines = run.json_lines();
+    assert_eq!(lines.len(), 6);
+    assert!(lines[0].get("solutions").is_some(), "{}", lines[0]);
+    let error = |i: usize| lines[i]["error"].as_str().unwrap_or("").to_owned();
+    assert!(error(1).contains("not a rigid transform"), "{}", error(1));
+    assert!(error(1).contains("real · dual = 5.000e-1"), "{}", error(1));
+    assert!(error(2).contains("|real| - 1 = 1.000e-2"), "{}", error(2));
+    assert!(lines[3].get("solutions").is_some(), "{}", lines[3]);
+    assert!(
+        error(4).contains("expected 8 numbers, got 7"),
+        "{}",
+        error(4)
+    );
+    assert!(error(5).contains("not a rigid transform"), "{}", error(5));
+
+    // The first pose: its solutions reproduce translation (0.2, 0, 0.3), rotation Rz(π/2).
+    let chain = dqk::robot::load("ur5", None, None).expect("built-in");
+    for s in lines[0]["solutions"].as_array().into_iter().flatten() {
+        let pose = chain.fk(&numbers(&s["joints"])).expect("six joints");
+        assert!(max_diff(&pose.translation(), &[0.2, 0.0, 0.3]) < 1e-12);
+        let q = pose.rotation().canonical().to_array();
+        assert!(max_diff(&q, &[h, 0.0, 0.0, h]) < 1e-12, "{q:?}");
+    }
+}
