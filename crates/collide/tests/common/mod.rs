@@ -21,11 +21,15 @@ pub const HOME: [f64; 6] = [
     0.0,
 ];
 
-/// `robots/<name>.urdf`.
+/// `robots/<name>.urdf` (from `crates/collide` or from `benches`).
 pub fn robot_path(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../robots")
-        .join(format!("{name}.urdf"))
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = ["../../robots", "../robots"]
+        .iter()
+        .map(|r| manifest.join(r))
+        .find(|p| p.is_dir())
+        .unwrap();
+    root.join(format!("{name}.urdf"))
 }
 
 /// The chain `base → tool0` of a shipped model.
