@@ -67,6 +67,10 @@ mod tests {
     #[test]
     fn y_to_z_maps_y_onto_z() {
         let v = array(y_to_z().transform_vector(vector([0.0, 1.0, 0.0])));
-        assert!(v[0].abs() < 1e-16 && v[1].abs() < 1e-16 && (v[2] - 1.0).abs() < 1e-16);
+        // cos(π/2) rounds to 6.1e-17; the rotation doubles it.
+        assert!(
+            v[0].abs() < 1e-16 && v[1].abs() < 2.5e-16 && (v[2] - 1.0).abs() < 1e-16,
+            "{v:?}"
+        );
     }
 }

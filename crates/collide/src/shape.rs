@@ -154,7 +154,7 @@ impl Part {
                 SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0)
             }
             Geometry::Cylinder { radius, length } => {
-                local = local * y_to_z();
+                local *= y_to_z();
                 SharedShape::cylinder(length / 2.0, *radius)
             }
             Geometry::Capsule { radius, length } => SharedShape::capsule_z(length / 2.0, *radius),

@@ -331,7 +331,7 @@ fn meshes_exact_inside_hull_inside_primitives() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
     #[test]
-    fn padding_is_monotone(q in proptest::array::uniform6(-3.14f64..3.14), pad in 0.0f64..0.05) {
+    fn padding_is_monotone(q in proptest::array::uniform6(-std::f64::consts::PI..std::f64::consts::PI), pad in 0.0f64..0.05) {
         let mut m = ur_model("ur3");
         let mut s = m.scratch();
         let d = m.distance(&q, &mut s).unwrap().min_distance;
