@@ -40,7 +40,11 @@ pub fn to_markdown(blocks: &[Block]) -> String {
                 out.push('\n');
             }
             Block::Table(header, rows) => {
-                let line = |cells: &[String]| format!("| {} |\n", cells.join(" | "));
+                // A `|` inside a cell would end it: escape it (GFM also inside code spans).
+                let line = |cells: &[String]| {
+                    let cells: Vec<String> = cells.iter().map(|c| c.replace('|', "\\|")).collect();
+                    format!("| {} |\n", cells.join(" | "))
+                };
                 out.push_str(&line(header));
                 out.push_str(&format!("|{}\n", "---|".repeat(header.len())));
                 for row in rows {
@@ -159,12 +163,16 @@ mod tests {
             Block::Paragraph("ratio `dq` : **2 < 3**".into()),
             Block::Table(
                 vec!["a".into(), "b".into()],
-                vec![vec!["1".into(), "2".into()]],
+                vec![
+                    vec!["1".into(), "2".into()],
+                    vec!["|x|".into(), "`[R | t]`".into()],
+                ],
             ),
             Block::Plot("p.svg".into(), "a plot".into()),
         ];
         let md = to_markdown(&blocks);
         assert!(md.contains("# Title") && md.contains("| 1 | 2 |") && md.contains("](p.svg)"));
+        assert!(md.contains("| \\|x\\| | `[R \\| t]` |"), "{md}");
         let html = to_html("t", &blocks, |_| {
             Some("<?xml version=\"1.0\"?>\n<svg></svg>".into())
         });

@@ -68,6 +68,21 @@ trait Representation: Sized {
     fn compose(&self, other: &Self) -> Self;
     fn renormalize(&self) -> Self;
     fn rotation_translation(&self) -> ([[f64; 3]; 3], [f64; 3]);
+    /// How far the stored numbers are from satisfying the representation's constraints.
+    fn constraint_violation(&self) -> f64;
+}
+
+/// `‖RᵀR − I‖_F` of a rotation block.
+fn orthogonality_violation(r: &[[f64; 3]; 3]) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..3 {
+        for j in 0..3 {
+            let g: f64 = (0..3).map(|k| r[k][i] * r[k][j]).sum();
+            let d = g - if i == j { 1.0 } else { 0.0 };
+            sum += d * d;
+        }
+    }
+    sum.sqrt()
 }
 
 impl Representation for UnitDualQuaternion {
@@ -82,6 +97,10 @@ impl Representation for UnitDualQuaternion {
     }
     fn rotation_translation(&self) -> ([[f64; 3]; 3], [f64; 3]) {
         (self.rotation().to_rotation_matrix(), self.translation())
+    }
+    fn constraint_violation(&self) -> f64 {
+        let (r, d) = (self.real(), self.dual());
+        (r.norm_squared() - 1.0).hypot(2.0 * r.dot(d))
     }
 }
 
@@ -101,6 +120,13 @@ impl Representation for Matrix4<f64> {
             std::array::from_fn(|i| self[(i, 3)]),
         )
     }
+    fn constraint_violation(&self) -> f64 {
+        let last = (0..4)
+            .map(|j| self[(3, j)] - if j == 3 { 1.0 } else { 0.0 })
+            .map(|d| d * d)
+            .sum::<f64>();
+        orthogonality_violation(&self.rotation_translation().0).hypot(last.sqrt())
+    }
 }
 
 impl Representation for Matrix3x4 {
@@ -119,6 +145,9 @@ impl Representation for Matrix3x4 {
             std::array::from_fn(|i| self[i][3]),
         )
     }
+    fn constraint_violation(&self) -> f64 {
+        orthogonality_violation(&self.rotation_translation().0)
+    }
 }
 
 impl Representation for QuatTrans {
@@ -134,18 +163,27 @@ impl Representation for QuatTrans {
     fn rotation_translation(&self) -> ([[f64; 3]; 3], [f64; 3]) {
         (self.0.to_rotation_matrix(), self.1)
     }
+    fn constraint_violation(&self) -> f64 {
+        (self.0.norm_squared() - 1.0).abs()
+    }
 }
 
-/// Error of one result against the exact power.
+/// Error of `N`-fold products against the exact powers: medians over the screws, and the
+/// worst rotation error.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DriftPoint {
     /// Number of factors `N`.
     pub n: u64,
-    /// Frobenius norm of `R − R_exact` (≈ the rotation error in radians, times √2, for
-    /// an orthogonal `R`; also counts loss of orthogonality).
+    /// Median Frobenius norm of `R − R_exact` (≈ √2 × the rotation error in radians for an
+    /// orthogonal `R`; also counts loss of orthogonality or of unit norm).
     pub rotation: f64,
-    /// `|t − t_exact| / |t_exact|`.
+    /// Largest rotation error over the screws.
+    pub rotation_max: f64,
+    /// Median `|t − t_exact| / |t_exact|`.
     pub translation: f64,
+    /// Median constraint violation: `√((|q_r|² − 1)² + (2 q_r·q_d)²)` for a DQ,
+    /// `‖RᵀR − I‖_F` for a matrix (and the last row of a 4×4), `||q|² − 1|` for a pair.
+    pub constraint: f64,
 }
 
 /// One curve: a representation with or without renormalisation.
@@ -199,19 +237,19 @@ fn frobenius(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> f64 {
         .sqrt()
 }
 
-fn series<R: Representation>(
-    name: &'static str,
+/// Errors of one screw at the checkpoints: `(n, rotation, translation, constraint)`.
+fn single<R: Representation>(
     renormalized: bool,
     step: &ScrewStep,
     max_n: u64,
-) -> DriftSeries {
+) -> Vec<(u64, f64, f64, f64)> {
     let start = UnitDualQuaternion::from_screw(dq_core::Screw::through_point(
         step.axis, step.point, step.angle, step.slide,
     ));
     let start = R::from_transform(&start);
     let marks = checkpoints(max_n);
     let mut next_mark = marks.iter().copied().peekable();
-    let mut points = Vec::with_capacity(marks.len());
+    let mut out = Vec::with_capacity(marks.len());
     let mut acc = R::from_transform(&UnitDualQuaternion::IDENTITY);
     for k in 1..=max_n {
         acc = acc.compose(&start);
@@ -223,31 +261,97 @@ fn series<R: Representation>(
             let (r_exact, t_exact) = exact_power(step, k);
             let dt = [t[0] - t_exact[0], t[1] - t_exact[1], t[2] - t_exact[2]];
             let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            points.push(DriftPoint {
-                n: k,
-                rotation: frobenius(&r, &r_exact),
-                translation: norm(dt) / norm(t_exact),
-            });
+            out.push((
+                k,
+                frobenius(&r, &r_exact),
+                norm(dt) / norm(t_exact),
+                acc.constraint_violation(),
+            ));
         }
     }
-    DriftSeries {
-        representation: name,
-        renormalized,
-        points,
+    out
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
     }
 }
 
-/// Every representation with and without renormalisation, up to `max_n` factors, in
-/// parallel (the result does not depend on the thread count).
-pub fn run(step: &ScrewStep, max_n: u64) -> Vec<DriftSeries> {
+/// The report's screws: [`STEP`] and `count − 1` more from a fixed-seed generator (axis
+/// uniform on the sphere, point in [−0.5, 0.5)³ m, angle in [0.1, 3) rad, slide in
+/// [−2, 2) mm per step).
+pub fn screws(count: usize, seed: u64) -> Vec<ScrewStep> {
+    let mut rng = chain::SplitMix64::new(seed);
+    let mut out = vec![STEP];
+    while out.len() < count {
+        let v: [f64; 3] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if !(0.1..=1.0).contains(&n) {
+            continue;
+        }
+        out.push(ScrewStep {
+            axis: [v[0] / n, v[1] / n, v[2] / n],
+            point: std::array::from_fn(|_| rng.uniform(-0.5, 0.5)),
+            angle: rng.uniform(0.1, 3.0),
+            slide: rng.uniform(-2e-3, 2e-3),
+        });
+    }
+    out.truncate(count.max(1));
+    out
+}
+
+/// The representations compared, by bench-ID suffix.
+pub const REPRESENTATIONS: [&str; 4] = ["dq", "matrix4", "isometry3x4", "quat_trans"];
+
+/// Every representation with and without renormalisation over every screw, up to `max_n`
+/// factors, in parallel (the result does not depend on the thread count).
+pub fn run(steps: &[ScrewStep], max_n: u64) -> Vec<DriftSeries> {
     use rayon::prelude::*;
-    let jobs: Vec<(usize, bool)> = (0..4).flat_map(|r| [(r, false), (r, true)]).collect();
-    jobs.par_iter()
-        .map(|&(rep, renorm)| match rep {
-            0 => series::<UnitDualQuaternion>("dq", renorm, step, max_n),
-            1 => series::<Matrix4<f64>>("matrix4", renorm, step, max_n),
-            2 => series::<Matrix3x4>("isometry3x4", renorm, step, max_n),
-            _ => series::<QuatTrans>("quat_trans", renorm, step, max_n),
+    let jobs: Vec<(usize, bool, usize)> = (0..REPRESENTATIONS.len())
+        .flat_map(|r| [false, true].map(|b| (r, b)))
+        .flat_map(|(r, b)| (0..steps.len()).map(move |s| (r, b, s)))
+        .collect();
+    let results: Vec<Vec<(u64, f64, f64, f64)>> = jobs
+        .par_iter()
+        .map(|&(rep, renorm, s)| match rep {
+            0 => single::<UnitDualQuaternion>(renorm, &steps[s], max_n),
+            1 => single::<Matrix4<f64>>(renorm, &steps[s], max_n),
+            2 => single::<Matrix3x4>(renorm, &steps[s], max_n),
+            _ => single::<QuatTrans>(renorm, &steps[s], max_n),
+        })
+        .collect();
+    let marks = checkpoints(max_n);
+    results
+        .chunks(steps.len().max(1))
+        .zip(jobs.chunks(steps.len().max(1)))
+        .map(|(per_screw, job)| {
+            let (rep, renormalized, _) = job[0];
+            let column = |m: usize, f: fn(&(u64, f64, f64, f64)) -> f64| {
+                per_screw
+                    .iter()
+                    .filter_map(|v| v.get(m).map(f))
+                    .collect::<Vec<f64>>()
+            };
+            let points = marks
+                .iter()
+                .enumerate()
+                .map(|(m, &n)| DriftPoint {
+                    n,
+                    rotation: median(column(m, |x| x.1)),
+                    rotation_max: column(m, |x| x.1).into_iter().fold(0.0, f64::max),
+                    translation: median(column(m, |x| x.2)),
+                    constraint: median(column(m, |x| x.3)),
+                })
+                .collect();
+            DriftSeries {
+                representation: REPRESENTATIONS[rep],
+                renormalized,
+                points,
+            }
         })
         .collect()
 }
@@ -305,9 +409,25 @@ mod tests {
 
     #[test]
     fn errors_start_at_rounding_level() {
-        for s in run(&STEP, 10) {
+        let all = run(&screws(5, 3), 10);
+        assert_eq!(all.len(), 8);
+        for s in all {
             let first = s.points[0];
-            assert!(first.rotation < 1e-15 && first.translation < 1e-15, "{s:?}");
+            assert!(
+                first.rotation_max < 2e-15 && first.translation < 2e-15,
+                "{s:?}"
+            );
+            assert!(first.constraint < 2e-15, "{s:?}");
+        }
+    }
+
+    #[test]
+    fn renormalising_restores_the_constraints() {
+        for s in run(&screws(3, 4), 1000) {
+            let last = s.points.last().unwrap();
+            if s.renormalized {
+                assert!(last.constraint < 1e-15, "{s:?}");
+            }
         }
     }
 }

@@ -116,8 +116,11 @@ fn model(
         .collect();
     let targets: Vec<UnitDualQuaternion> = joints.iter().map(|q| solver.fk(q)).collect();
 
+    // Timing pass (results only through black_box, nothing stored), then the stats pass.
     let start = Instant::now();
-    let answers: Vec<_> = targets.iter().map(|p| solver.solve(p)).collect();
+    for p in &targets {
+        std::hint::black_box(solver.solve(std::hint::black_box(p)));
+    }
     let analytic_ns = start.elapsed().as_secs_f64() * 1e9 / poses.max(1) as f64;
 
     let mut stats = IkModelStats {
@@ -132,7 +135,8 @@ fn model(
         numeric_solved: 0,
         numeric_mean_restarts: 0.0,
     };
-    for ((q, target), sols) in joints.iter().zip(&targets).zip(&answers) {
+    for (q, target) in joints.iter().zip(&targets) {
+        let sols = solver.solve(target);
         stats.counts[sols.len().min(MAX_SOLUTIONS)] += 1;
         for s in sols.iter() {
             stats.residuals[residual_bin(s.residual)] += 1;

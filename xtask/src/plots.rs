@@ -41,7 +41,8 @@ fn colour(i: usize) -> RGBColor {
     COLOURS[i % COLOURS.len()]
 }
 
-/// A log–log line chart. Values `≤ floor` are drawn at `floor` (a log axis has no zero).
+/// A log–log line chart. The y axis starts at the decade of the smallest positive value,
+/// but not below `floor`; smaller values (and zeros) are drawn on the bottom edge.
 pub fn log_log(
     path: &Path,
     title: &str,
@@ -51,6 +52,16 @@ pub fn log_log(
     series: &[Series],
 ) -> Result<(), ReportError> {
     let all = || series.iter().flat_map(|s| s.points.iter());
+    // The lowest decade at or below the smallest positive value (but not below `floor`).
+    let lowest = all()
+        .map(|p| p.1)
+        .filter(|&y| y > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let floor = if lowest.is_finite() {
+        10f64.powf(lowest.log10().floor()).max(floor)
+    } else {
+        floor
+    };
     let x_max = all().map(|p| p.0).fold(1.0f64, f64::max);
     let y_max = all().map(|p| p.1).fold(floor * 10.0, f64::max) * 10.0;
     let root = SVGBackend::new(path, SIZE).into_drawing_area();
@@ -64,6 +75,8 @@ pub fn log_log(
         .map_err(|e| plot_error(path, e))?;
     chart
         .configure_mesh()
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 15))
         .x_desc(x_desc)
         .y_desc(y_desc)
         .x_label_formatter(&|x| format!("{x:.0e}"))
@@ -92,6 +105,7 @@ pub fn log_log(
     }
     chart
         .configure_series_labels()
+        .label_font(("sans-serif", 15))
         .position(SeriesLabelPosition::UpperLeft)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
@@ -127,6 +141,8 @@ pub fn grouped_bars(
         .map_err(|e| plot_error(path, e))?;
     chart
         .configure_mesh()
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 15))
         .disable_x_mesh()
         .y_desc(y_desc)
         .x_label_formatter(&|_| String::new())
@@ -154,6 +170,7 @@ pub fn grouped_bars(
     }
     chart
         .configure_series_labels()
+        .label_font(("sans-serif", 15))
         .position(SeriesLabelPosition::UpperRight)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)

@@ -12,7 +12,7 @@ use nalgebra::{Isometry3, Matrix4};
 use crate::ReportError;
 use crate::collision::{self, Collision};
 use crate::doc::{Block, to_html, to_markdown};
-use crate::drift::{self, DriftSeries, STEP};
+use crate::drift::{self, DriftSeries};
 use crate::fk_agreement::{self, FkAgreement};
 use crate::ik_stats::{self, IkModel, IkModelStats, RESIDUAL_BINS, residual_bin_label};
 use crate::machine::{self, Machine};
@@ -33,6 +33,9 @@ pub struct Options {
     pub robots: PathBuf,
 }
 
+/// Screws of the drift section, quick and full (the run is cheap).
+const DRIFT_SCREWS: usize = 16;
+
 /// Sample sizes of the non-timing sections.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sizes {
@@ -44,6 +47,8 @@ pub struct Sizes {
     pub numeric_poses: usize,
     /// Largest composition count of the drift section.
     pub drift_max_n: u64,
+    /// Screws of the drift section (medians are reported).
+    pub drift_screws: usize,
 }
 
 impl Sizes {
@@ -51,15 +56,17 @@ impl Sizes {
     pub const QUICK: Self = Self {
         fk_samples: 10_000,
         ik_poses: 10_000,
-        numeric_poses: 100,
+        numeric_poses: 1_000,
         drift_max_n: 1_000_000,
+        drift_screws: DRIFT_SCREWS,
     };
     /// The full report.
     pub const FULL: Self = Self {
         fk_samples: 100_000,
         ik_poses: 100_000,
-        numeric_poses: 1_000,
+        numeric_poses: 100_000,
         drift_max_n: 1_000_000,
+        drift_screws: DRIFT_SCREWS,
     };
 }
 
@@ -144,7 +151,7 @@ pub fn deterministic(
         p
     };
     let p = hidden(bar(1, "drift"));
-    let drift = drift::run(&STEP, sizes.drift_max_n);
+    let drift = drift::run(&drift::screws(sizes.drift_screws, seed), sizes.drift_max_n);
     p.finish_and_clear();
     let fk = fk_agreement::run(robots, sizes.fk_samples, seed)?;
     let p = hidden(bar(ur_analytic::UrGeometry::MODELS.len(), "IK"));
@@ -294,7 +301,7 @@ fn speed_blocks(s: &Speed, budget: &Budget, load: (&str, &str)) -> Vec<Block> {
         vec![
             "forward kinematics (ns)".into(),
             "DQ".into(),
-            "matrix (specialised 3×4 steps)".into(),
+            "matrix (`chain`'s R, t steps, specialised like the DQ ones)".into(),
             "DQ : matrix".into(),
         ],
         fk_rows,
@@ -324,18 +331,28 @@ fn at(series: &DriftSeries, n: u64) -> Option<&drift::DriftPoint> {
     series.points.iter().find(|p| p.n == n)
 }
 
-fn drift_blocks(d: &Deterministic, max_n: u64, speed: Option<&Speed>) -> Vec<Block> {
+fn drift_blocks(d: &Deterministic, sizes: &Sizes, speed: Option<&Speed>) -> Vec<Block> {
+    let max_n = sizes.drift_max_n;
+    let step = drift::STEP;
     let mid = 1000.min(max_n);
     let mut blocks = vec![
         Block::Heading(2, "3. Numerical drift".into()),
         Block::Paragraph(format!(
-            "The screw motion T (axis direction {:?} through {:?}, {} rad and {} m per step) composed with \
-             itself N times, `acc = acc · T`, in each representation — optionally renormalised after every \
+            "A screw motion T composed with itself N times, `acc = acc · T`, in each representation — optionally renormalised after every \
              product (DQ `normalize`; quaternion normalisation; Gram–Schmidt of the rotation block for the \
              matrices) — against the exact N-fold screw (rotation N·θ about the same axis, reduced modulo 2π \
-             in double-double arithmetic, and slide N·d). Rotation error: Frobenius norm of R − R_exact (R read \
-             as the user would, without normalising); translation error relative to |t_exact|.",
-            STEP.axis, STEP.point, STEP.angle, STEP.slide
+             in double-double arithmetic, and slide N·d). {} screws: axis direction {:?} through {:?}, {} rad and \
+             {} m per step, and {} more with random axis, point in [−0.5, 0.5)³ m, angle in [0.1, 3) rad and slide \
+             in [−2, 2) mm per step; the figures are medians over the screws (the largest rotation error is shown \
+             too). Rotation error: Frobenius norm of R − R_exact (R read as the user would, without normalising); \
+             translation error relative to |t_exact|; constraint violation: √((|q_r|² − 1)² + (2 q_r·q_d)²) for \
+             a DQ, ‖RᵀR − I‖_F for a matrix, ||q|² − 1| for the pair.",
+            sizes.drift_screws,
+            step.axis,
+            step.point,
+            step.angle,
+            step.slide,
+            sizes.drift_screws.saturating_sub(1)
         )),
     ];
     let rows = d
@@ -349,8 +366,10 @@ fn drift_blocks(d: &Deterministic, max_n: u64, speed: Option<&Speed>) -> Vec<Blo
                 s.label(),
                 get(mid, |p| p.rotation),
                 get(max_n, |p| p.rotation),
+                get(max_n, |p| p.rotation_max),
                 get(mid, |p| p.translation),
                 get(max_n, |p| p.translation),
+                get(max_n, |p| p.constraint),
             ]
         })
         .collect();
@@ -359,18 +378,21 @@ fn drift_blocks(d: &Deterministic, max_n: u64, speed: Option<&Speed>) -> Vec<Blo
             "representation".into(),
             format!("rotation, N = {mid}"),
             format!("rotation, N = {max_n}"),
+            format!("worst rotation, N = {max_n}"),
             format!("translation (rel.), N = {mid}"),
             format!("translation (rel.), N = {max_n}"),
+            format!("constraint violation, N = {max_n}"),
         ],
         rows,
     ));
     blocks.push(Block::Plot(
         "drift_rotation.svg".into(),
-        "Rotation error vs N (log–log); thin lines with dots: renormalised every step".into(),
+        "Median rotation error vs N (log–log); thin lines with dots: renormalised every step"
+            .into(),
     ));
     blocks.push(Block::Plot(
         "drift_translation.svg".into(),
-        "Relative translation error vs N (log–log)".into(),
+        "Median relative translation error vs N (log–log)".into(),
     ));
     if let Some(s) = speed {
         let compose = |r: &str| s.ns(&format!("compose/{r}"));
@@ -585,6 +607,26 @@ fn machine_blocks(m: &Machine, quick: bool, seed: u64, elapsed: f64) -> Vec<Bloc
     ]
 }
 
+/// "DQ is more/less precise" for two errors, with a factor-2 band for "alike".
+fn compare_error(dq: f64, matrix: f64) -> String {
+    let (a, b) = (e(dq), e(matrix));
+    if dq < 0.5 * matrix {
+        format!(
+            "DQ is more precise ({a} vs {b}, {:.1}× smaller): the claim holds",
+            matrix / dq
+        )
+    } else if dq > 2.0 * matrix {
+        format!(
+            "DQ is less precise ({a} vs {b}, {:.1}× larger): the claim does not hold",
+            dq / matrix
+        )
+    } else {
+        format!(
+            "DQ and matrices are alike ({a} vs {b}, within a factor 2): the claim is not borne out"
+        )
+    }
+}
+
 /// The verdicts on the thesis's claims, computed from the numbers of this run.
 pub fn verdicts(d: &Deterministic, s: &Speed, ik: &[IkModel], max_n: u64) -> Vec<String> {
     let mut out = Vec::new();
@@ -671,31 +713,14 @@ pub fn verdicts(d: &Deterministic, s: &Speed, ik: &[IkModel], max_n: u64) -> Vec
         final_rot("quat_trans", false),
     ) {
         let best_matrix = m4_raw.min(m34_raw);
-        let cmp = if dq_raw < 0.5 * best_matrix {
-            format!(
-                "holds: DQ drifts less than the matrices ({} vs {}, {:.1}× smaller)",
-                e(dq_raw),
-                e(best_matrix),
-                best_matrix / dq_raw
-            )
-        } else if dq_raw > 2.0 * best_matrix {
-            format!(
-                "does not hold: DQ drifts more than the matrices ({} vs {})",
-                e(dq_raw),
-                e(best_matrix)
-            )
-        } else {
-            format!(
-                "DQ and matrices drift alike ({} vs {}, within a factor 2)",
-                e(dq_raw),
-                e(best_matrix)
-            )
-        };
-        let renorm = match (final_rot("dq", true), final_rot("matrix4", true)) {
-            (Some(a), Some(b)) => format!(
-                "; renormalised every step both stay near rounding ({} DQ, {} matrix)",
-                e(a),
-                e(b)
+        let raw = compare_error(dq_raw, best_matrix);
+        let renorm = match (
+            final_rot("dq", true),
+            final_rot("matrix4", true).zip(final_rot("isometry3x4", true)),
+        ) {
+            (Some(a), Some((b, c))) => format!(
+                "; renormalised after every product (Gram–Schmidt for the matrices), {}",
+                compare_error(a, b.min(c))
             ),
             _ => String::new(),
         };
@@ -713,7 +738,8 @@ pub fn verdicts(d: &Deterministic, s: &Speed, ik: &[IkModel], max_n: u64) -> Vec
             _ => String::new(),
         };
         out.push(format!(
-            "**Precision** — after {max_n} unnormalised compositions the rotation error {cmp} (quaternion + vector: {}){renorm}{cost}.",
+            "**Precision** (rotation error after {max_n} compositions, DQ vs the better matrix) — unnormalised, {raw} \
+             (quaternion + vector: {}){renorm}{cost}.",
             e(qt_raw)
         ));
     }
@@ -813,7 +839,7 @@ fn plots(out: &Path, d: &Deterministic, s: &Speed) -> Result<(), ReportError> {
 #[cfg(test)]
 pub fn deterministic_markdown(d: &Deterministic, sizes: &Sizes) -> String {
     let mut blocks = footprint_blocks(d);
-    blocks.extend(drift_blocks(d, sizes.drift_max_n, None));
+    blocks.extend(drift_blocks(d, sizes, None));
     blocks.extend(fk_blocks(d, sizes));
     blocks.extend(ik_blocks(d, sizes));
     blocks.extend(collision_blocks(d));
@@ -858,7 +884,7 @@ pub fn run(options: &Options) -> Result<Vec<PathBuf>, ReportError> {
         &budget,
         (&load_start, &machine.load_average),
     ));
-    blocks.extend(drift_blocks(&d, sizes.drift_max_n, Some(&speed)));
+    blocks.extend(drift_blocks(&d, &sizes, Some(&speed)));
     blocks.extend(fk_blocks(&d, &sizes));
     blocks.extend(ik_blocks(&d, &sizes));
     blocks.extend(ik_timing_blocks(&ik, &sizes));
@@ -906,6 +932,7 @@ mod tests {
             ik_poses: 300,
             numeric_poses: 3,
             drift_max_n: 2_000,
+            drift_screws: 3,
         };
         let (a, _) = deterministic(&sizes, 7, &robots(), false).unwrap();
         let (b, _) = deterministic(&sizes, 7, &robots(), false).unwrap();
@@ -917,7 +944,7 @@ mod tests {
         // A different seed changes the sampled sections (so the test can fail).
         let (c, _) = deterministic(&sizes, 8, &robots(), false).unwrap();
         assert_ne!(a.fk, c.fk);
-        assert_eq!(a.drift, c.drift);
+        assert_ne!(a.drift, c.drift);
         assert_eq!(a.fk.len(), 9);
         assert!(
             a.fk.iter()
