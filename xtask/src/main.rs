@@ -41,6 +41,9 @@ pub enum ReportError {
     /// The UR solver rejected a geometry.
     #[error(transparent)]
     Ur(#[from] ur_analytic::UrError),
+    /// The collision model could not be built or queried.
+    #[error(transparent)]
+    Collide(#[from] collide::CollideError),
 }
 
 const USAGE: &str = "usage: cargo xtask report [--quick] [--seed N] [--out DIR]\n\

@@ -10,7 +10,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::{Isometry3, Matrix4};
 
 use crate::ReportError;
-use crate::collision::{self, Collision};
+use crate::collision::{self, CollisionStats};
 use crate::doc::{Block, to_html, to_markdown};
 use crate::drift::{self, DriftSeries};
 use crate::fk_agreement::{self, FkAgreement};
@@ -49,6 +49,8 @@ pub struct Sizes {
     pub drift_max_n: u64,
     /// Screws of the drift section (medians are reported).
     pub drift_screws: usize,
+    /// Poses per model of the self-collision section.
+    pub collision_poses: usize,
 }
 
 impl Sizes {
@@ -59,6 +61,7 @@ impl Sizes {
         numeric_poses: 1_000,
         drift_max_n: 1_000_000,
         drift_screws: DRIFT_SCREWS,
+        collision_poses: 1_000,
     };
     /// The full report.
     pub const FULL: Self = Self {
@@ -67,6 +70,7 @@ impl Sizes {
         numeric_poses: 100_000,
         drift_max_n: 1_000_000,
         drift_screws: DRIFT_SCREWS,
+        collision_poses: 10_000,
     };
 }
 
@@ -125,7 +129,7 @@ pub struct Deterministic {
     /// Section 5 (without timings).
     pub ik: Vec<IkModelStats>,
     /// Section 6.
-    pub collision: Collision,
+    pub collision: Vec<CollisionStats>,
 }
 
 fn bar(len: usize, what: &str) -> ProgressBar {
@@ -162,13 +166,16 @@ pub fn deterministic(
         &p,
     )?;
     p.finish_and_clear();
+    let p = hidden(bar(ur_analytic::UrGeometry::MODELS.len(), "self-collision"));
+    let collision = collision::run(robots, sizes.collision_poses, seed.wrapping_add(200), &p)?;
+    p.finish_and_clear();
     Ok((
         Deterministic {
             footprint: footprints(),
             drift,
             fk,
             ik: ik.iter().map(|m| m.stats.clone()).collect(),
-            collision: collision::run(),
+            collision,
         },
         ik,
     ))
@@ -580,13 +587,43 @@ fn ik_timing_blocks(ik: &[IkModel], sizes: &Sizes) -> Vec<Block> {
     ]
 }
 
-fn collision_blocks(d: &Deterministic) -> Vec<Block> {
-    let text = match d.collision {
-        Collision::Unavailable => "collision model not available in this build".to_owned(),
-    };
+fn collision_blocks(d: &Deterministic, sizes: &Sizes) -> Vec<Block> {
+    let pct = |a: usize, b: usize| format!("{a} ({:.1} %)", 100.0 * a as f64 / b.max(1) as f64);
+    let rows = d
+        .collision
+        .iter()
+        .map(|c| {
+            vec![
+                c.model.to_owned(),
+                c.branches.to_string(),
+                pct(c.free_branches, c.branches),
+                pct(c.poses_with_free_branch, c.poses),
+                pct(c.poses_all_free, c.poses),
+                pct(c.generator_free, c.poses),
+            ]
+        })
+        .collect();
     vec![
         Block::Heading(2, "6. Self-collision".into()),
-        Block::Paragraph(text),
+        Block::Paragraph(format!(
+            "{} poses per model: FK of the URDF chain (`base` → `tool0`) at joint vectors uniform in [−π, π)⁶; \
+             every branch of `UrSolver::from_chain(..).solve` checked with `collide::CollisionModel` (the shipped \
+             primitive collision geometry of `robots/<model>.urdf`, exact mode, adjacent links skipped, no \
+             environment). The generating joint vector itself is checked too (random joint vectors often put the \
+             arm through itself).",
+            sizes.collision_poses
+        )),
+        Block::Table(
+            vec![
+                "model".into(),
+                "branches".into(),
+                "collision-free branches".into(),
+                "poses with a free branch".into(),
+                "poses with all branches free".into(),
+                "generating vector free".into(),
+            ],
+            rows,
+        ),
     ]
 }
 
@@ -842,7 +879,7 @@ pub fn deterministic_markdown(d: &Deterministic, sizes: &Sizes) -> String {
     blocks.extend(drift_blocks(d, sizes, None));
     blocks.extend(fk_blocks(d, sizes));
     blocks.extend(ik_blocks(d, sizes));
-    blocks.extend(collision_blocks(d));
+    blocks.extend(collision_blocks(d, sizes));
     to_markdown(&blocks)
 }
 
@@ -861,7 +898,7 @@ pub fn run(options: &Options) -> Result<Vec<PathBuf>, ReportError> {
     })?;
 
     let p = bar(speed::COUNT, "speed");
-    let speed = speed::run(&budget, &p)?;
+    let speed = speed::run(&budget, &options.robots, &p)?;
     p.finish_and_clear();
     let (d, ik) = deterministic(&sizes, options.seed, &options.robots, true)?;
     let machine = machine::describe();
@@ -888,7 +925,7 @@ pub fn run(options: &Options) -> Result<Vec<PathBuf>, ReportError> {
     blocks.extend(fk_blocks(&d, &sizes));
     blocks.extend(ik_blocks(&d, &sizes));
     blocks.extend(ik_timing_blocks(&ik, &sizes));
-    blocks.extend(collision_blocks(&d));
+    blocks.extend(collision_blocks(&d, &sizes));
     blocks.extend(machine_blocks(
         &machine,
         options.quick,
@@ -933,6 +970,7 @@ mod tests {
             numeric_poses: 3,
             drift_max_n: 2_000,
             drift_screws: 3,
+            collision_poses: 20,
         };
         let (a, _) = deterministic(&sizes, 7, &robots(), false).unwrap();
         let (b, _) = deterministic(&sizes, 7, &robots(), false).unwrap();

@@ -41,10 +41,14 @@ impl Speed {
 }
 
 /// The number of bench IDs [`run`] measures (for the progress bar).
-pub const COUNT: usize = 24;
+pub const COUNT: usize = 25;
 
 /// Measures every bench ID.
-pub fn run(budget: &Budget, progress: &ProgressBar) -> Result<Speed, ReportError> {
+pub fn run(
+    budget: &Budget,
+    robots: &std::path::Path,
+    progress: &ProgressBar,
+) -> Result<Speed, ReportError> {
     let mut rows = Vec::with_capacity(COUNT);
     let mut record = |id: &'static str, timing: Timing| {
         progress.set_message(id);
@@ -254,6 +258,19 @@ pub fn run(budget: &Budget, progress: &ProgressBar) -> Result<Speed, ReportError
         "ik/numeric_ur5",
         measure(budget, n, |i| {
             ik.solve(&arm, black_box(&numeric_targets[i]), &[0.0; 6], &mut answer)
+        }),
+    );
+
+    // collide/ur5_self (benches/benches/collide.rs, primitive model).
+    let bench = crate::collision::Ur5SelfBench::new(robots)?;
+    let mut scratch = bench.model.scratch();
+    record(
+        "collide/ur5_self",
+        measure(budget, bench.configs.len(), |i| {
+            bench
+                .model
+                .collides(black_box(&bench.configs[i]), &mut scratch)
+                .map(|p| p.is_some())
         }),
     );
     Ok(Speed { rows })
