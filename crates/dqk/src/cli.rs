@@ -4,6 +4,7 @@ use std::io::{BufRead, Write};
 
 use clap::{Args, Parser, Subcommand};
 
+use crate::check::{CheckTask, ModelSource};
 use crate::error::CliError;
 use crate::fk::FkTask;
 use crate::ik::{IkOptions, IkTask, NumericTask};
@@ -25,6 +26,8 @@ Exit codes: 0 ok, 1 an input line or the computation failed, 2 bad arguments.\n\
 Examples:\n  \
 dqk fk --robot ur5 --joints 0.1,-1.2,1.3,-0.4,0.5,0.6\n  \
 dqk ik --robot ur5 --pose -0.5888,-0.2414,0.3674,0.7553,0.6136,-0.2295,-0.0174 --nearest\n  \
+dqk check --robot ur5 --joints 0,-1.57,3.1,0,0,0\n  \
+dqk ik --robot ur5 --pose 0.3,0.2,0.4,0,1,0,0 --collision-free\n  \
 dqk info --robot my_arm.urdf --text\n  \
 dqk path --robot ur5 --from 0.4,0.1,0.3,0,1,0,0 --to 0.4,-0.1,0.3,0,1,0,0 --urscript"
 )]
@@ -40,6 +43,9 @@ enum Command {
     /// Inverse kinematics: tool pose → every joint solution (UR closed form; a numerical
     /// solver for other arms).
     Ik(IkArgs),
+    /// Collision check: joint values → {"collides":bool,"pairs":[["a","b"],...],
+    /// "min_distance":d} (URDF collision geometry; adjacent links and SRDF pairs skipped).
+    Check(CheckArgs),
     /// What the robot's chain is: frames, joints, limits, links, and which IK solver
     /// answers and why (the extracted UR geometry, or the condition that failed).
     Info(InfoArgs),
@@ -142,9 +148,68 @@ struct IkArgs {
     /// branch with UR's ±2π limits).
     #[arg(long)]
     all_turns: bool,
+    /// Drop solutions in which the arm collides with itself; each dropped one is listed in
+    /// "rejected":[{"joints":[...],"pair":["a","b"]}] with the pair that collided.
+    #[arg(long)]
+    collision_free: bool,
+    #[command(flatten)]
+    collision: CollisionArgs,
     /// Input lines carry "pose_ur":[x,y,z,rx,ry,rz] instead of translation and rotation.
     #[arg(long)]
     ur: bool,
+    /// Print a human-readable table instead of JSON.
+    #[arg(long)]
+    text: bool,
+}
+
+/// How the collision model is built (`check`, `ik --collision-free`).
+#[derive(Debug, Args)]
+struct CollisionArgs {
+    /// Meshes as solids (`exact`) or as their convex hulls (`hull`: faster, conservative),
+    /// e.g. `--mesh hull`.
+    #[arg(long, value_name = "exact|hull", default_value = "exact")]
+    mesh: collide::MeshMode,
+    /// An SRDF whose <disable_collisions> pairs are not checked (adjacent links never are),
+    /// e.g. `--srdf ur5.srdf`.
+    #[arg(long, value_name = "FILE")]
+    srdf: Option<std::path::PathBuf>,
+    /// Also check against a floor: the half-space below z = Z of the base frame (links
+    /// fixed to the base are not checked against it), e.g. `--floor 0`.
+    #[arg(long, value_name = "Z", allow_hyphen_values = true)]
+    floor: Option<f64>,
+}
+
+impl CollisionArgs {
+    fn build(
+        &self,
+        robot: &RobotArgs,
+        chain: &chain::Chain,
+    ) -> Result<collide::CollisionModel, CliError> {
+        ModelSource {
+            robot: robot.robot.clone(),
+            packages: robot.package.clone(),
+            mesh: self.mesh,
+            srdf: self.srdf.clone(),
+            floor: self.floor,
+        }
+        .build(chain)
+    }
+}
+
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("source").required(true).args(["joints", "input"])))]
+struct CheckArgs {
+    #[command(flatten)]
+    robot: RobotArgs,
+    /// Joint values in radians, comma-separated, e.g. `--joints 0,-1.57,3.1,0,0,0`.
+    #[arg(long, value_name = "q1,..,qn", allow_hyphen_values = true)]
+    joints: Option<String>,
+    /// JSON Lines input, `-` for standard input: {"joints":[...]} per line, e.g.
+    /// `--input configurations.jsonl`.
+    #[arg(long, value_name = "FILE|-")]
+    input: Option<String>,
+    #[command(flatten)]
+    collision: CollisionArgs,
     /// Print a human-readable table instead of JSON.
     #[arg(long)]
     text: bool,
@@ -268,6 +333,7 @@ where
     let result = match cli.command {
         Command::Fk(args) => run_fk(&args, stdin, stdout, stderr),
         Command::Ik(args) => run_ik(&args, stdin, stdout, stderr),
+        Command::Check(args) => run_check(&args, stdin, stdout, stderr),
         Command::Info(args) => run_info(&args, stdout),
         Command::Path(args) => run_path(&args, stdout),
     };
@@ -338,9 +404,17 @@ fn run_ik(
     };
     let format = format_of(args.text);
     let usage = |e: String| CliError::Usage(format!("--robot {}: {e}", args.robot.robot));
+    let model = if args.collision_free {
+        Some(args.collision.build(&args.robot, &chain)?)
+    } else {
+        None
+    };
     match UrSolver::from_chain(&chain) {
         Ok(_) => {
             let mut task = IkTask::new(&chain, options).map_err(usage)?;
+            if let Some(model) = model {
+                task = task.with_collision_model(model);
+            }
             if let Some(pose) = one_shot {
                 task.solve(&pose);
                 jsonl::write_one(&task, stdout, format)?;
@@ -357,6 +431,9 @@ fn run_ik(
         }
         Err(_) => {
             let mut task = NumericTask::new(chain, options).map_err(usage)?;
+            if let Some(model) = model {
+                task = task.with_collision_model(model);
+            }
             if let Some(pose) = one_shot {
                 task.solve(&pose).map_err(CliError::Failed)?;
                 jsonl::write_one(&task, stdout, format)?;
@@ -372,6 +449,38 @@ fn run_ik(
             )
         }
     }
+}
+
+fn run_check(
+    args: &CheckArgs,
+    stdin: &mut dyn BufRead,
+    stdout: &mut dyn Write,
+    stderr: &mut dyn Write,
+) -> Result<u8, CliError> {
+    let one_shot = match &args.joints {
+        Some(joints) => Some(parse_numbers(joints, "--joints").map_err(CliError::Usage)?),
+        None => None,
+    };
+    let chain = args.robot.load()?;
+    let model = args.collision.build(&args.robot, &chain)?;
+    let mut task = CheckTask::new(model);
+    let format = format_of(args.text);
+    if let Some(q) = one_shot {
+        task.check(&q).map_err(|e| {
+            let names: Vec<&str> = chain.joints().iter().map(|j| j.name()).collect();
+            CliError::Usage(format!("--{e} ({})", names.join(", ")))
+        })?;
+        jsonl::write_one(&task, stdout, format)?;
+        return Ok(0);
+    }
+    run_input(
+        &mut task,
+        args.input.as_deref(),
+        stdin,
+        stdout,
+        stderr,
+        format,
+    )
 }
 
 fn run_info(args: &InfoArgs, stdout: &mut dyn Write) -> Result<u8, CliError> {

@@ -2,7 +2,10 @@
 
 use std::io::Write;
 
+use std::sync::Arc;
+
 use chain::Chain;
+use collide::{CollisionModel, Scratch, Verdict};
 use dq_core::UnitDualQuaternion;
 use ur_analytic::{IkSolution, IkSolutions, Sign, SolvePath, Unreachable, UrSolver};
 
@@ -53,6 +56,79 @@ pub struct IkTask {
     /// The answer with `--all-turns`.
     turns: Vec<IkSolution>,
     reason: Option<Unreachable>,
+    /// `--collision-free`: the model, and the solutions it rejected.
+    collision: Option<CollisionFilter>,
+}
+
+/// The collision filter of `--collision-free`: a shared model, a scratch of this task's own,
+/// and the rejected joint vectors of the last pose with the pair that collided.
+#[derive(Clone)]
+struct CollisionFilter {
+    model: Arc<CollisionModel>,
+    scratch: Scratch,
+    rejected: Vec<(Vec<f64>, [String; 2])>,
+}
+
+impl core::fmt::Debug for CollisionFilter {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("CollisionFilter")
+            .field("rejected", &self.rejected)
+            .finish_non_exhaustive()
+    }
+}
+
+impl CollisionFilter {
+    fn new(model: CollisionModel) -> Self {
+        Self {
+            scratch: model.scratch(),
+            model: Arc::new(model),
+            rejected: Vec::new(),
+        }
+    }
+
+    /// Whether `joints` is free; a colliding one is recorded with its pair. A check that
+    /// fails (it cannot for joint vectors of the chain's length) counts as a rejection.
+    fn keep(&mut self, joints: &[f64]) -> bool {
+        let pair = match self.model.verdict(joints, &mut self.scratch) {
+            Ok(Verdict::Free) => return true,
+            Ok(Verdict::Collides(pair)) => {
+                crate::check::pair_names(&self.model, pair).map(str::to_owned)
+            }
+            Err(e) => [format!("check failed: {e}"), String::new()],
+        };
+        self.rejected.push((joints.to_vec(), pair));
+        false
+    }
+
+    /// Appends `,"rejected":[{"joints":[...],"pair":["a","b"]},...]`.
+    fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
+        out.extend_from_slice(b",\"rejected\":[");
+        for (i, (joints, pair)) in self.rejected.iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
+            out.extend_from_slice(b"{\"joints\":");
+            serde_json::to_writer(&mut *out, joints)?;
+            out.extend_from_slice(b",\"pair\":");
+            serde_json::to_writer(&mut *out, pair)?;
+            out.push(b'}');
+        }
+        out.push(b']');
+        Ok(())
+    }
+
+    /// Writes one text row per rejected solution.
+    fn write_text(&self, out: &mut Vec<u8>, line: Option<usize>) -> std::io::Result<()> {
+        for (joints, [a, b]) in &self.rejected {
+            if let Some(n) = line {
+                write!(out, "{n:>8}")?;
+            }
+            write!(out, "{:>6} {:>11}", "x", "")?;
+            write_columns(out, joints)?;
+            writeln!(out, "  rejected: {a} collides with {b}")?;
+        }
+        Ok(())
+    }
 }
 
 impl IkTask {
@@ -96,7 +172,43 @@ impl IkTask {
             closed: IkSolutions::new(),
             turns: Vec::new(),
             reason: None,
+            collision: None,
         })
+    }
+
+    /// The same task answering only collision-free solutions (`--collision-free`): every
+    /// solution is checked against `model` (2π variants share their branch's verdict) and
+    /// the rejected ones are listed with the pair that collided. With `--nearest`, the
+    /// nearest free solution is answered.
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// let model = dqk::check::ModelSource { robot: "ur5".into(), ..Default::default() }
+    ///     .build(&chain).unwrap();
+    /// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap().with_collision_model(model);
+    /// task.solve(&chain.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap());
+    /// assert_eq!(task.solutions().len() + task.rejected().len(), 8);
+    /// ```
+    #[must_use]
+    pub fn with_collision_model(mut self, model: CollisionModel) -> Self {
+        self.collision = Some(CollisionFilter::new(model));
+        self
+    }
+
+    /// The solutions of the last pose that `--collision-free` rejected, each with the
+    /// names of the pair that collided (empty without a collision model).
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, IkTask};
+    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
+    /// assert!(IkTask::new(&chain, IkOptions::default()).unwrap().rejected().is_empty());
+    /// ```
+    #[must_use]
+    pub fn rejected(&self) -> &[(Vec<f64>, [String; 2])] {
+        self.collision
+            .as_ref()
+            .map_or(&[], |c| c.rejected.as_slice())
     }
 
     /// Which solver answers: `"closed-form"` (exact UR geometry) or `"closed-form+refined"`
@@ -131,7 +243,10 @@ impl IkTask {
         let options = &self.options;
         let seed = self.seed.unwrap_or([0.0; 6]);
         self.turns.clear();
-        if options.nearest {
+        if let Some(filter) = &mut self.collision {
+            filter.rejected.clear();
+        }
+        if options.nearest && self.collision.is_none() {
             self.closed = match self.solver.nearest(pose, &seed, &[1.0; 6]) {
                 Some(best) => {
                     let mut one = IkSolutions::new();
@@ -141,26 +256,55 @@ impl IkTask {
                 // No solution: solve again only to learn why.
                 None => self.solver.solve_seeded(pose, &seed),
             };
-        } else {
-            self.closed = match self.seed {
-                Some(seed) => self.solver.solve_seeded(pose, &seed),
-                None => self.solver.solve(pose),
-            };
-            if options.all_turns {
-                self.turns = self.solver.all_turns(&self.closed);
+            self.reason = self.closed.unreachable();
+            return;
+        }
+        self.closed = match self.seed {
+            Some(seed) => self.solver.solve_seeded(pose, &seed),
+            None => self.solver.solve(pose),
+        };
+        self.reason = self.closed.unreachable();
+        if let Some(filter) = &mut self.collision {
+            // One verdict per branch (its 2π variants put every link in the same place).
+            let mut free = [false; ur_analytic::MAX_SOLUTIONS];
+            for (slot, s) in free.iter_mut().zip(self.closed.iter()) {
+                *slot = filter.keep(&s.joints);
             }
-            if let Some(seed) = self.seed {
-                let by_distance = |a: &IkSolution, b: &IkSolution| {
-                    distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
-                };
-                if options.all_turns {
-                    self.turns.sort_by(by_distance);
-                } else {
-                    self.closed.as_mut_slice().sort_by(by_distance);
+            let mut index = 0;
+            self.closed.retain(|_| {
+                let keep = free.get(index).copied().unwrap_or(false);
+                index += 1;
+                keep
+            });
+            if options.nearest {
+                // The nearest free solution over every 2π variant within the limits.
+                let best = self
+                    .solver
+                    .all_turns(&self.closed)
+                    .into_iter()
+                    .min_by(|a, b| {
+                        distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
+                    });
+                self.closed = IkSolutions::new();
+                if let Some(best) = best {
+                    self.closed.push(best);
                 }
+                return;
             }
         }
-        self.reason = self.closed.unreachable();
+        if options.all_turns {
+            self.turns = self.solver.all_turns(&self.closed);
+        }
+        if let Some(seed) = self.seed {
+            let by_distance = |a: &IkSolution, b: &IkSolution| {
+                distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
+            };
+            if options.all_turns {
+                self.turns.sort_by(by_distance);
+            } else {
+                self.closed.as_mut_slice().sort_by(by_distance);
+            }
+        }
     }
 
     /// The solutions of the last [`IkTask::solve`].
@@ -192,6 +336,18 @@ impl IkTask {
     #[must_use]
     pub fn reason(&self) -> Option<Unreachable> {
         self.reason
+    }
+
+    /// Why the answer is empty: the solver's reason, or that every solution collides.
+    fn reason_text(&self) -> Option<String> {
+        match self.reason {
+            Some(reason) => Some(reason.to_string()),
+            None if self.solutions().is_empty() && !self.rejected().is_empty() => Some(format!(
+                "every solution collides ({} rejected)",
+                self.rejected().len()
+            )),
+            None => None,
+        }
     }
 }
 
@@ -258,9 +414,12 @@ impl LineTask for IkTask {
             push_solution(out, s)?;
         }
         write!(out, "],\"solver\":\"{}\"", self.solver_name())?;
-        if let Some(reason) = self.reason {
+        if let Some(reason) = self.reason_text() {
             out.extend_from_slice(b",\"reason\":");
-            serde_json::to_writer(&mut *out, &reason.to_string())?;
+            serde_json::to_writer(&mut *out, &reason)?;
+        }
+        if let Some(filter) = &self.collision {
+            filter.write_json(out)?;
         }
         out.push(b'}');
         Ok(())
@@ -282,8 +441,12 @@ impl LineTask for IkTask {
             if let Some(n) = line {
                 write!(out, "{n:>8}")?;
             }
-            let reason = self.reason.map_or_else(String::new, |r| r.to_string());
-            return writeln!(out, "{:>6} no solution: {reason}", "-");
+            let reason = self.reason_text().unwrap_or_default();
+            writeln!(out, "{:>6} no solution: {reason}", "-")?;
+            return match &self.collision {
+                Some(filter) => filter.write_text(out, line),
+                None => Ok(()),
+            };
         }
         for (i, s) in solutions.iter().enumerate() {
             if let Some(n) = line {
@@ -312,7 +475,10 @@ impl LineTask for IkTask {
             }
             writeln!(out)?;
         }
-        Ok(())
+        match &self.collision {
+            Some(filter) => filter.write_text(out, line),
+            None => Ok(()),
+        }
     }
 }
 
@@ -336,6 +502,7 @@ pub struct NumericTask {
     initial: Vec<f64>,
     joints: Vec<f64>,
     report: Option<chain::NumericIkReport>,
+    collision: Option<CollisionFilter>,
 }
 
 impl NumericTask {
@@ -377,7 +544,27 @@ impl NumericTask {
             joints: vec![0.0; n],
             initial,
             report: None,
+            collision: None,
         })
+    }
+
+    /// The same task rejecting a solution that collides (`--collision-free`); the
+    /// rejected one is listed with the pair that collided.
+    ///
+    /// ```
+    /// use dqk::ik::{IkOptions, NumericTask};
+    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
+    /// let model = dqk::check::ModelSource { robot: "ur5".into(), ..Default::default() }
+    ///     .build(&arm).unwrap();
+    /// let mut task = NumericTask::new(arm.clone(), IkOptions::default()).unwrap()
+    ///     .with_collision_model(model);
+    /// task.solve(&arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5]).unwrap()).unwrap();
+    /// assert!(task.joints().is_some());
+    /// ```
+    #[must_use]
+    pub fn with_collision_model(mut self, model: CollisionModel) -> Self {
+        self.collision = Some(CollisionFilter::new(model));
+        self
     }
 
     /// Solves `pose` from the starting point.
@@ -395,10 +582,16 @@ impl NumericTask {
     /// ```
     pub fn solve(&mut self, pose: &UnitDualQuaternion) -> Result<(), String> {
         self.report = None;
-        let report = self
+        let mut report = self
             .solver
             .solve(&self.chain, pose, &self.initial, &mut self.joints)
             .map_err(|e| e.to_string())?;
+        if let Some(filter) = &mut self.collision {
+            filter.rejected.clear();
+            if report.converged && !filter.keep(&self.joints) {
+                report.converged = false;
+            }
+        }
         self.report = Some(report);
         Ok(())
     }
@@ -423,6 +616,12 @@ impl NumericTask {
     }
 
     fn reason(&self) -> String {
+        if let Some(filter) = self.collision.as_ref().filter(|f| !f.rejected.is_empty()) {
+            return format!(
+                "the solution found collides ({} rejected)",
+                filter.rejected.len()
+            );
+        }
         self.report.map_or_else(String::new, |r| {
             format!(
                 "the numerical solver did not converge after {} restarts (best position error {:e} m, rotation error {:e} rad)",
@@ -457,6 +656,9 @@ impl LineTask for NumericTask {
             out.extend_from_slice(b",\"reason\":");
             serde_json::to_writer(&mut *out, &self.reason())?;
         }
+        if let Some(filter) = &self.collision {
+            filter.write_json(out)?;
+        }
         out.push(b'}');
         Ok(())
     }
@@ -484,6 +686,10 @@ impl LineTask for NumericTask {
                 writeln!(out, " {:>9.1e}", self.residual())
             }
             None => writeln!(out, "{:>6} no solution: {}", "-", self.reason()),
+        }?;
+        match &self.collision {
+            Some(filter) => filter.write_text(out, line),
+            None => Ok(()),
         }
     }
 }

@@ -22,6 +22,7 @@
 //! assert_eq!(answer["solutions"].as_array().unwrap().len(), 1);
 //! ```
 
+pub mod check;
 mod cli;
 pub mod error;
 pub mod fk;

@@ -60,3 +60,27 @@ pub fn load(robot: &str, base: Option<&str>, tip: Option<&str>) -> Result<Chain,
     };
     built.map_err(|e| CliError::Usage(format!("--robot {robot}: {e}")))
 }
+
+/// The URDF text of `ROBOT` and the folder relative mesh paths start from (none for the
+/// built-ins, whose collision geometry is primitives).
+///
+/// # Errors
+/// [`CliError::Usage`] as [`load`] for unknown names, or when the file cannot be read.
+///
+/// ```
+/// let (urdf, folder) = dqk::robot::urdf_source("ur5").unwrap();
+/// assert!(urdf.contains("<robot") && folder.is_none());
+/// ```
+pub fn urdf_source(robot: &str) -> Result<(String, Option<std::path::PathBuf>), CliError> {
+    if let Some((_, urdf)) = BUILT_IN.iter().find(|(name, _)| *name == robot) {
+        return Ok(((*urdf).to_owned(), None));
+    }
+    let path = std::path::Path::new(robot);
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CliError::Usage(format!(
+            "--robot: cannot read `{robot}` ({e}): expected a built-in name ({}) or the path of a URDF file",
+            built_in_names()
+        ))
+    })?;
+    Ok((text, path.parent().map(std::path::Path::to_path_buf)))
+}
