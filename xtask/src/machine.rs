@@ -53,8 +53,9 @@ fn utc_string(seconds: u64) -> String {
     )
 }
 
-/// Reads the machine description (never fails: unknown parts say so).
-pub fn describe() -> Machine {
+/// Reads the machine description (never fails: unknown parts say so); the revision is that
+/// of the git work tree at `root`.
+pub fn describe(root: &std::path::Path) -> Machine {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|s| {
@@ -69,6 +70,8 @@ pub fn describe() -> Machine {
         .duration_since(UNIX_EPOCH)
         .map_or_else(|_| "unknown".to_owned(), |d| utc_string(d.as_secs()));
     let revision = Command::new("git")
+        .arg("-C")
+        .arg(root)
         .args(["rev-parse", "HEAD"])
         .output()
         .ok()

@@ -63,6 +63,7 @@ fn parse(args: &[String], root: &Path) -> Result<report::Options, String> {
         seed: 1,
         out: root.join("target").join("report"),
         robots: root.join("robots"),
+        root: root.to_path_buf(),
     };
     while let Some(arg) = it.next() {
         match arg.as_str() {

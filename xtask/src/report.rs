@@ -31,6 +31,8 @@ pub struct Options {
     pub out: PathBuf,
     /// The `robots/` folder with the nine URDFs.
     pub robots: PathBuf,
+    /// The workspace root (for the git revision).
+    pub root: PathBuf,
 }
 
 /// Screws of the drift section, quick and full (the run is cheap).
@@ -258,12 +260,14 @@ fn speed_blocks(s: &Speed, budget: &Budget, load: (&str, &str)) -> Vec<Block> {
         Block::Paragraph(format!(
             "Every criterion bench ID, measured in this run by the report's own loop (same fixtures and \
              functions as `benches/`): calibrated batches of ≥ {} ms, {} ms warm-up, median of {} batches; \
-             \"spread\" is the interquartile range of the batches over the median. Single thread except \
+             the whole table is measured {} time(s) and each ID keeps its fastest round (interference from other \
+             processes only adds time); \"spread\" is the interquartile range of that round's batches over its median. Single thread except \
              `ik/batch_10k_ur5` (all cores; ns per pose of the {BATCH_POSES}-pose batch). Load average \
              (1/5/15 min) at the start: {}, at the end: {} — the machine is shared, so timings are noisy.",
             budget.batch.as_millis(),
             budget.warm_up.as_millis(),
             budget.batches,
+            budget.rounds,
             load.0,
             load.1
         )),
@@ -556,7 +560,7 @@ fn ik_timing_blocks(ik: &[IkModel], sizes: &Sizes) -> Vec<Block> {
                     m.timing.numeric_ns / m.timing.analytic_ns.max(1e-9)
                 ),
                 format!(
-                    "{} / {} ({:.1} %)",
+                    "{} / {} ({:.3} %)",
                     s.numeric_solved,
                     s.numeric_poses,
                     100.0 * s.numeric_solved as f64 / s.numeric_poses.max(1) as f64
@@ -897,11 +901,11 @@ pub fn run(options: &Options) -> Result<Vec<PathBuf>, ReportError> {
         source,
     })?;
 
-    let p = bar(speed::COUNT, "speed");
+    let p = bar(speed::COUNT * budget.rounds, "speed");
     let speed = speed::run(&budget, &options.robots, &p)?;
     p.finish_and_clear();
     let (d, ik) = deterministic(&sizes, options.seed, &options.robots, true)?;
-    let machine = machine::describe();
+    let machine = machine::describe(&options.root);
     plots(&options.out, &d, &speed)?;
 
     let mut blocks = vec![

@@ -43,8 +43,27 @@ impl Speed {
 /// The number of bench IDs [`run`] measures (for the progress bar).
 pub const COUNT: usize = 25;
 
-/// Measures every bench ID.
+/// Measures every bench ID [`Budget::rounds`] times and keeps, per ID, the round with the
+/// smallest median.
 pub fn run(
+    budget: &Budget,
+    robots: &std::path::Path,
+    progress: &ProgressBar,
+) -> Result<Speed, ReportError> {
+    let mut best = run_once(budget, robots, progress)?;
+    for _ in 1..budget.rounds {
+        let again = run_once(budget, robots, progress)?;
+        for (b, a) in best.rows.iter_mut().zip(again.rows) {
+            if a.timing.ns < b.timing.ns {
+                *b = a;
+            }
+        }
+    }
+    Ok(best)
+}
+
+/// Measures every bench ID once.
+fn run_once(
     budget: &Budget,
     robots: &std::path::Path,
     progress: &ProgressBar,

@@ -13,6 +13,9 @@ pub struct Budget {
     pub batches: usize,
     /// Warm-up time before the first timed batch.
     pub warm_up: Duration,
+    /// Rounds of the whole speed table; each ID reports its fastest round's median, since
+    /// other processes on a shared machine only ever add time.
+    pub rounds: usize,
 }
 
 impl Budget {
@@ -21,12 +24,14 @@ impl Budget {
         batch: Duration::from_millis(2),
         batches: 9,
         warm_up: Duration::from_millis(10),
+        rounds: 1,
     };
     /// The full run.
     pub const FULL: Self = Self {
         batch: Duration::from_millis(10),
         batches: 31,
         warm_up: Duration::from_millis(100),
+        rounds: 3,
     };
 }
 
@@ -100,6 +105,7 @@ mod tests {
             batch: Duration::from_millis(1),
             batches: 5,
             warm_up: Duration::from_millis(1),
+            rounds: 1,
         };
         let data: Vec<f64> = (0..64).map(f64::from).collect();
         let fast = measure(&budget, data.len(), |i| data[i] * 2.0);
