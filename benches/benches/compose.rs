@@ -8,7 +8,9 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dqk_benches::{
     INPUTS, compose_dq, compose_isometry3x4, compose_matrix4, compose_na_isometry3,
-    compose_quat_trans, to_matrix4, to_na_isometry3, transforms,
+    compose_quat_trans, renormalize_dq, renormalize_inputs, renormalize_isometry3x4,
+    renormalize_matrix4, renormalize_matrix4_svd, renormalize_quat_trans, to_matrix4,
+    to_na_isometry3, transforms,
 };
 
 fn bench_compose(c: &mut Criterion) {
@@ -66,5 +68,42 @@ fn bench_compose(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_compose);
+fn bench_renormalize(c: &mut Criterion) {
+    let inputs = renormalize_inputs(INPUTS, 21);
+    let mut group = c.benchmark_group("renormalize");
+    let mut i = 0usize;
+    group.bench_function("dq", |bench| {
+        bench.iter(|| {
+            i = (i + 1) % INPUTS;
+            renormalize_dq(black_box(&inputs.dq[i]))
+        })
+    });
+    group.bench_function("quat_trans", |bench| {
+        bench.iter(|| {
+            i = (i + 1) % INPUTS;
+            renormalize_quat_trans(black_box(&inputs.quat_trans[i]))
+        })
+    });
+    group.bench_function("isometry3x4_gram_schmidt", |bench| {
+        bench.iter(|| {
+            i = (i + 1) % INPUTS;
+            renormalize_isometry3x4(black_box(&inputs.isometry3x4[i]))
+        })
+    });
+    group.bench_function("matrix4_gram_schmidt", |bench| {
+        bench.iter(|| {
+            i = (i + 1) % INPUTS;
+            renormalize_matrix4(black_box(&inputs.matrix4[i]))
+        })
+    });
+    group.bench_function("matrix4_svd", |bench| {
+        bench.iter(|| {
+            i = (i + 1) % INPUTS;
+            renormalize_matrix4_svd(black_box(&inputs.matrix4[i]))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_compose, bench_renormalize);
 criterion_main!(benches);

@@ -429,3 +429,46 @@ pub fn ur_dh_chain(geometry: &UrGeometry) -> Result<chain::Chain, chain::ChainEr
         ],
     )
 }
+
+/// Inputs of the `renormalize/*` benches: the same transforms in each representation with
+/// every stored number scaled by `1 + 1e-9`, so each renormalisation has drift to remove.
+#[derive(Clone, Debug)]
+pub struct RenormalizeInputs {
+    /// Dual quaternions (real part scaled; dual part left, so `q_r · q_d ≠ 0` as well as
+    /// `|q_r| ≠ 1`).
+    pub dq: Vec<UnitDualQuaternion>,
+    /// Quaternion–translation pairs (quaternion scaled).
+    pub quat_trans: Vec<QuatTrans>,
+    /// `[R | t]` matrices (all entries scaled).
+    pub isometry3x4: Vec<Matrix3x4>,
+    /// nalgebra 4×4 matrices (all entries scaled).
+    pub matrix4: Vec<Matrix4<f64>>,
+}
+
+/// [`RenormalizeInputs`] from [`transforms`]`(n, seed)`.
+///
+/// ```
+/// let inputs = dqk_benches::renormalize_inputs(3, 1);
+/// assert!((inputs.dq[0].real().norm() - 1.0).abs() > 1e-10);
+/// assert!((dqk_benches::renormalize_dq(&inputs.dq[0]).real().norm() - 1.0).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn renormalize_inputs(n: usize, seed: u64) -> RenormalizeInputs {
+    const SCALE: f64 = 1.0 + 1e-9;
+    let ts = transforms(n, seed);
+    RenormalizeInputs {
+        dq: ts
+            .iter()
+            .map(|t| UnitDualQuaternion::from_parts_unchecked(t.real().scale(SCALE), t.dual()))
+            .collect(),
+        quat_trans: ts
+            .iter()
+            .map(|t| (t.rotation().scale(SCALE), t.translation()))
+            .collect(),
+        isometry3x4: ts
+            .iter()
+            .map(|t| t.to_matrix3x4().map(|row| row.map(|x| x * SCALE)))
+            .collect(),
+        matrix4: ts.iter().map(|t| to_matrix4(t) * SCALE).collect(),
+    }
+}

@@ -162,42 +162,34 @@ fn run_once(
         }),
     );
 
-    // renormalize/*: the cost of restoring the invariant after drift, on slightly perturbed
-    // transforms (so no branch sees an already-unit input).
-    let drifted: Vec<UnitDualQuaternion> = a
-        .iter()
-        .map(|t| UnitDualQuaternion::from_parts_unchecked(t.real().scale(1.0 + 1e-9), t.dual()))
-        .collect();
+    // renormalize/* (benches/benches/compose.rs).
+    let drifted = fx::renormalize_inputs(n, 21);
     record(
         "renormalize/dq",
-        measure(budget, n, |i| fx::renormalize_dq(black_box(&drifted[i]))),
+        measure(budget, n, |i| fx::renormalize_dq(black_box(&drifted.dq[i]))),
     );
-    let dqt: Vec<_> = aqt.iter().map(|(q, t)| (q.scale(1.0 + 1e-9), *t)).collect();
     record(
         "renormalize/quat_trans",
         measure(budget, n, |i| {
-            fx::renormalize_quat_trans(black_box(&dqt[i]))
+            fx::renormalize_quat_trans(black_box(&drifted.quat_trans[i]))
         }),
     );
-    let d34: Vec<_> = a34
-        .iter()
-        .map(|m| m.map(|row| row.map(|x| x * (1.0 + 1e-9))))
-        .collect();
     record(
         "renormalize/isometry3x4_gram_schmidt",
         measure(budget, n, |i| {
-            fx::renormalize_isometry3x4(black_box(&d34[i]))
+            fx::renormalize_isometry3x4(black_box(&drifted.isometry3x4[i]))
         }),
     );
-    let dm: Vec<Matrix4<f64>> = am.iter().map(|m| m * (1.0 + 1e-9)).collect();
     record(
         "renormalize/matrix4_gram_schmidt",
-        measure(budget, n, |i| fx::renormalize_matrix4(black_box(&dm[i]))),
+        measure(budget, n, |i| {
+            fx::renormalize_matrix4(black_box(&drifted.matrix4[i]))
+        }),
     );
     record(
         "renormalize/matrix4_svd",
         measure(budget, n, |i| {
-            fx::renormalize_matrix4_svd(black_box(&dm[i]))
+            fx::renormalize_matrix4_svd(black_box(&drifted.matrix4[i]))
         }),
     );
 
@@ -293,4 +285,36 @@ fn run_once(
         }),
     );
     Ok(Speed { rows })
+}
+
+#[cfg(test)]
+mod tests {
+    /// Every ID of the report's table is a criterion bench of `benches/benches/` (its group
+    /// and its name both appear in one bench file), so the two measure the same things.
+    #[test]
+    fn every_id_is_a_criterion_bench() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../benches/benches");
+        let files: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
+            .collect();
+        let source = include_str!("speed.rs");
+        // Only the measuring code, not this test.
+        let source = source.split("#[cfg(test)]").next().unwrap();
+        let ids: Vec<&str> = source
+            .split("record(")
+            .skip(1)
+            .filter_map(|s| s.trim_start().strip_prefix('"'))
+            .filter_map(|s| s.split('"').next())
+            .collect();
+        assert_eq!(ids.len(), super::COUNT, "{ids:?}");
+        for id in ids {
+            let (group, name) = id.split_once('/').unwrap();
+            let found = files.iter().any(|f| {
+                f.contains(&format!("benchmark_group(\"{group}\")"))
+                    && f.contains(&format!("\"{name}\""))
+            });
+            assert!(found, "{id} is not a criterion bench");
+        }
+    }
 }
