@@ -148,7 +148,7 @@ struct IkArgs {
     /// branch with UR's ±2π limits).
     #[arg(long)]
     all_turns: bool,
-    /// Drop solutions in which the arm collides with itself; each dropped one is listed in
+    /// Drop solutions in which the arm collides with itself (or the --floor); each dropped one is listed in
     /// "rejected":[{"joints":[...],"pair":["a","b"]}] with the pair that collided.
     #[arg(long)]
     collision_free: bool,
@@ -323,7 +323,7 @@ where
             let text = e.render().to_string();
             // Nothing more can be done when the message cannot be written.
             let _ = if e.use_stderr() {
-                stderr.write_all(text.as_bytes())
+                writeln!(stderr, "{}", one_line_usage_error(&text))
             } else {
                 stdout.write_all(text.as_bytes())
             };
@@ -341,9 +341,31 @@ where
         Ok(code) => code,
         Err(CliError::Io { source, .. }) if source.kind() == std::io::ErrorKind::BrokenPipe => 1,
         Err(e) => {
-            let _ = writeln!(stderr, "dqk: error: {e}");
+            // One line, even when a parser's message spans several.
+            let message = e.to_string();
+            let lines: Vec<&str> = message.lines().map(str::trim).collect();
+            let _ = writeln!(stderr, "dqk: error: {}", lines.join(" "));
             e.exit_code()
         }
+    }
+}
+
+/// Condenses clap's rendered error (message, blank line, usage, hint) into one line:
+/// `dqk: error: <message> (usage: <usage>; see --help)`.
+fn one_line_usage_error(rendered: &str) -> String {
+    let mut message = Vec::new();
+    let mut usage = None;
+    for line in rendered.lines().map(str::trim) {
+        if let Some(rest) = line.strip_prefix("Usage:") {
+            usage = Some(rest.trim());
+        } else if !line.is_empty() && !line.starts_with("For more information") && usage.is_none() {
+            message.push(line.strip_prefix("error:").unwrap_or(line).trim());
+        }
+    }
+    let message = message.join(" ");
+    match usage {
+        Some(usage) => format!("dqk: error: {message} (usage: {usage}; see --help)"),
+        None => format!("dqk: error: {message} (see --help)"),
     }
 }
 

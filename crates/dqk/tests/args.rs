@@ -134,6 +134,114 @@ fn clap_usage_errors_exit_2() {
 }
 
 #[test]
+fn usage_errors_are_one_line_saying_what_was_expected() {
+    for (args, needle) in [
+        (
+            &["fk", "--robot", "ur5"][..],
+            "required arguments were not provided",
+        ),
+        (
+            &[
+                "path", "--robot", "ur5", "--from", "1", "--to", "1", "--steps", "x",
+            ][..],
+            "--steps",
+        ),
+        (
+            &["check", "--robot", "ur5", "--joints", "0", "--mesh", "fast"][..],
+            "exact or hull",
+        ),
+        (
+            &["ik", "--robot", "ur5", "--pose", "1,2"][..],
+            "expected 7 numbers",
+        ),
+        (&["info", "--robot", "ur7"][..], "ur3 ur3e ur5"),
+        (&["frobnicate"][..], "unrecognized subcommand"),
+    ] {
+        let run = dqk(args, "");
+        assert_eq!(run.code, 2, "{args:?}");
+        assert_eq!(run.stderr.lines().count(), 1, "{args:?}: {}", run.stderr);
+        assert!(run.stderr.starts_with("dqk: error: "), "{}", run.stderr);
+        assert!(run.stderr.contains(needle), "{args:?}: {}", run.stderr);
+        assert!(run.stdout.is_empty());
+    }
+}
+
+#[test]
+fn every_subcommand_help_explains_its_flags_with_examples() {
+    for (sub, flags) in [
+        (
+            "fk",
+            &[
+                "--robot",
+                "--base",
+                "--tip",
+                "--package",
+                "--joints",
+                "--input",
+                "--ur",
+                "--dq",
+                "--text",
+            ][..],
+        ),
+        (
+            "ik",
+            &[
+                "--pose",
+                "--pose-ur",
+                "--input",
+                "--seed",
+                "--nearest",
+                "--all-turns",
+                "--collision-free",
+                "--mesh",
+                "--srdf",
+                "--floor",
+            ][..],
+        ),
+        (
+            "check",
+            &[
+                "--joints",
+                "--input",
+                "--mesh",
+                "--srdf",
+                "--floor",
+                "--package",
+            ][..],
+        ),
+        ("info", &["--robot", "--base", "--tip", "--text"][..]),
+        (
+            "path",
+            &[
+                "--from",
+                "--to",
+                "--steps",
+                "--seed",
+                "--max-step",
+                "--urscript",
+                "--acceleration",
+                "--velocity",
+                "--blend",
+                "--ur",
+                "--text",
+            ][..],
+        ),
+    ] {
+        let help = dqk(&[sub, "--help"], "");
+        assert_eq!(help.code, 0);
+        for flag in flags {
+            assert!(help.stdout.contains(&format!("{flag} ")), "{sub} {flag}");
+        }
+        // Value flags carry an example.
+        assert!(
+            help.stdout.matches("e.g.").count() >= 4,
+            "{sub}: {}",
+            help.stdout
+        );
+    }
+}
+
+#[test]
 fn help_and_version_exit_0() {
     let help = dqk(&["ik", "--help"], "");
     assert_eq!(help.code, 0);

@@ -379,8 +379,13 @@ fn random_arguments_on_every_subcommand_exit_0_1_or_2_without_panic() {
             let run = run_bytes(&refs, stdin);
             assert_sane(&run, &format!("{args:?}"));
             if run.code == 2 {
-                // A usage error is one message (clap's own errors add a usage block).
-                assert!(!run.stderr.trim().is_empty(), "{args:?}");
+                // A usage error is one line that says what was expected.
+                assert_eq!(run.stderr.lines().count(), 1, "{args:?}: {}", run.stderr);
+                assert!(
+                    run.stderr.starts_with("dqk: error: "),
+                    "{args:?}: {}",
+                    run.stderr
+                );
             }
         }
     }
@@ -416,7 +421,8 @@ fn malformed_urdf_files_are_usage_errors() {
         ] {
             let run = dqk(&args, "");
             assert_sane(&run, &format!("{args:?} with {urdf}"));
-            assert_ne!(run.code, 0, "{args:?} with {urdf}: {}", run.stdout);
+            assert_eq!(run.code, 2, "{args:?} with {urdf}: {}", run.stdout);
+            assert_eq!(run.stderr.lines().count(), 1, "{args:?}: {}", run.stderr);
         }
     }
 }
