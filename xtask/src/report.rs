@@ -784,6 +784,28 @@ pub fn verdicts(d: &Deterministic, s: &Speed, ik: &[IkModel], max_n: u64) -> Vec
             e(qt_raw)
         ));
     }
+    let final_translation = |rep: &str| {
+        d.drift
+            .iter()
+            .find(|x| x.representation == rep && !x.renormalized)
+            .and_then(|x| x.points.last())
+            .map(|p| p.translation)
+    };
+    if let (Some(dq), Some(m4), Some(m34), Some(qt)) = (
+        final_translation("dq"),
+        final_translation("matrix4"),
+        final_translation("isometry3x4"),
+        final_translation("quat_trans"),
+    ) {
+        out.push(format!(
+            "**Precision of the translation** (relative error after {max_n} unnormalised compositions) — against the \
+             better matrix, {}; against the quaternion + vector pair ({}), DQ is {:.0}× {}.",
+            compare_error(dq, m4.min(m34)),
+            e(qt),
+            if dq < qt { qt / dq } else { dq / qt },
+            if dq < qt { "more precise" } else { "less precise" }
+        ));
+    }
     let fk_max =
         d.fk.iter()
             .map(|f| f.max_translation.max(f.max_rotation))
