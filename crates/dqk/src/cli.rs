@@ -43,8 +43,9 @@ enum Command {
     /// Inverse kinematics: tool pose → every joint solution (UR closed form; a numerical
     /// solver for other arms).
     Ik(IkArgs),
-    /// Collision check: joint values → {"collides":bool,"pairs":[["a","b"],...],
-    /// "min_distance":d} (URDF collision geometry; adjacent links and SRDF pairs skipped).
+    /// Collision check: joint values →
+    /// {"collides":bool,"pairs":[["a","b"],...],"min_distance":d} (URDF collision
+    /// geometry; adjacent links and SRDF pairs skipped).
     Check(CheckArgs),
     /// What the robot's chain is: frames, joints, limits, links, and which IK solver
     /// answers and why (the extracted UR geometry, or the condition that failed).
@@ -270,7 +271,7 @@ struct PathArgs {
         requires = "urscript"
     )]
     velocity: f64,
-    /// URScript blend radius r (m) between waypoints [default: 0, stop at each], e.g.
+    /// URScript blend radius r (m) between waypoints (0: stop at each), e.g.
     /// `--blend 0.002`.
     #[arg(
         long,
