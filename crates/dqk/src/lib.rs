@@ -1,12 +1,14 @@
 //! # dqk — the command-line tool
 //!
-//! `dqk fk`, `ik`, `info` and `path` over the built-in UR models (their URDFs are embedded) or any URDF
-//! file, one-shot or as JSON Lines streams; see DESIGN.md §6 for the contract. The binary's
-//! `main` only calls [`run`]; everything else lives here so it can be tested:
+//! `dqk fk`, `ik`, `check`, `info` and `path` over the built-in UR models (their URDFs are
+//! embedded) or any URDF file, one-shot or as JSON Lines streams; see DESIGN.md §6 for the
+//! contract and `crates/dqk/README.md` for the CLI reference. The binary's `main` only calls
+//! [`run`]; everything else lives here so it can be tested:
 //!
 //! - [`robot`]: resolving `--robot` (built-in name or URDF path) into a [`chain::Chain`];
 //! - [`pose`]: numbers and poses from arguments and input lines (quaternion and UR forms);
 //! - [`fk`], [`ik`]: the tasks, each answering one pose or joint vector at a time;
+//! - [`check`]: the collision model (the `collide` crate) and `check` / `ik --collision-free`;
 //! - [`info`]: what a chain is and which IK solver applies, and why;
 //! - [`path`]: ScLERP Cartesian moves solved on one continuous branch, URScript output;
 //! - [`jsonl`]: the one JSON Lines driver every `--input` mode uses;
