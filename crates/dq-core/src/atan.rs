@@ -49,9 +49,17 @@ const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 #[inline(always)]
 fn atan_ratio(num: f64, den: f64) -> f64 {
     let big = num > TAN_PI_8 * den;
-    let (n, d) = if big { (num - den, num + den) } else { (num, den) };
+    let (n, d) = if big {
+        (num - den, num + den)
+    } else {
+        (num, den)
+    };
     let u = n / d;
-    let (hi, lo) = if big { (FRAC_PI_4, PI_4_LO) } else { (0.0, 0.0) };
+    let (hi, lo) = if big {
+        (FRAC_PI_4, PI_4_LO)
+    } else {
+        (0.0, 0.0)
+    };
     hi + ((atan_poly_tail(u) + lo) + u)
 }
 
