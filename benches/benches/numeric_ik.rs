@@ -4,30 +4,15 @@
 //! targets drawn with `chain::SplitMix64` (seed 1). Also the Jacobians the solver runs on
 //! (`jacobian/ur5_geometric`, `jacobian/ur5_pose`), over the joint vectors of those targets.
 
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::PI;
 use std::hint::black_box;
 
-use chain::{Chain, DhConvention, DhJoint, NumericIk, SplitMix64};
+use chain::{NumericIk, SplitMix64};
 use criterion::{Criterion, criterion_group, criterion_main};
 
-/// UR5 from UR's published standard DH table (DESIGN.md §4).
-fn ur5() -> Chain {
-    Chain::from_dh(
-        DhConvention::Standard,
-        &[
-            DhJoint::revolute(0.089159, 0.0, FRAC_PI_2, 0.0),
-            DhJoint::revolute(0.0, -0.425, 0.0, 0.0),
-            DhJoint::revolute(0.0, -0.39225, 0.0, 0.0),
-            DhJoint::revolute(0.10915, 0.0, FRAC_PI_2, 0.0),
-            DhJoint::revolute(0.09465, 0.0, -FRAC_PI_2, 0.0),
-            DhJoint::revolute(0.0823, 0.0, 0.0, 0.0),
-        ],
-    )
-    .expect("the UR5 DH table is valid")
-}
-
 fn bench_numeric_ik(c: &mut Criterion) {
-    let arm = ur5();
+    let arm =
+        dqk_benches::ur_dh_chain(&ur_analytic::UrGeometry::UR5).expect("the UR5 DH table is valid");
     let mut rng = SplitMix64::new(1);
     let joints: Vec<[f64; 6]> = (0..1024)
         .map(|_| std::array::from_fn(|_| rng.uniform(-PI, PI)))

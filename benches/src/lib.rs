@@ -415,19 +415,7 @@ pub fn renormalize_matrix4_svd(m: &Matrix4<f64>) -> Matrix4<f64> {
 /// assert_eq!(arm.dof(), 6);
 /// ```
 pub fn ur_dh_chain(geometry: &UrGeometry) -> Result<chain::Chain, chain::ChainError> {
-    use std::f64::consts::FRAC_PI_2;
-    let [d1, a2, a3, d4, d5, d6] = geometry.to_array();
-    chain::Chain::from_dh(
-        chain::DhConvention::Standard,
-        &[
-            chain::DhJoint::revolute(d1, 0.0, FRAC_PI_2, 0.0),
-            chain::DhJoint::revolute(0.0, a2, 0.0, 0.0),
-            chain::DhJoint::revolute(0.0, a3, 0.0, 0.0),
-            chain::DhJoint::revolute(d4, 0.0, FRAC_PI_2, 0.0),
-            chain::DhJoint::revolute(d5, 0.0, -FRAC_PI_2, 0.0),
-            chain::DhJoint::revolute(d6, 0.0, 0.0, 0.0),
-        ],
-    )
+    chain::Chain::from_dh(chain::DhConvention::Standard, &geometry.dh_joints())
 }
 
 /// Inputs of the `renormalize/*` benches: the same transforms in each representation with
