@@ -1,0 +1,134 @@
+//! The hot paths do not allocate: forward kinematics (tip and every link), the Jacobian,
+//! the closed-form IK (bare and checked), and collision queries with a reused scratch are
+//! run under a global allocator that counts, and the count must not move.
+#![allow(unsafe_code)]
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use collide::{CollisionModel, MeshMode, PackageMap};
+use dq_core::UnitDualQuaternion;
+use ur_analytic::{UrGeometry, UrSolver, solve_dh};
+
+/// The system allocator, counting every allocation and reallocation.
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: every call is forwarded unchanged to the system allocator; the counter is a
+// relaxed atomic with no effect on the memory handed out.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller's contract for `alloc` is passed on as it is.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: `ptr` was allocated by `System` through `alloc` above.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: as for `alloc`; `ptr` came from `System`.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made by `f` (the test binary runs this test alone in its thread, but other
+/// test threads may allocate, so every check runs in one test).
+fn allocations_in(mut f: impl FnMut()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    f();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+#[test]
+fn hot_paths_do_not_allocate() {
+    let qs = dqk_benches::joint_vectors(256, 5);
+    let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    let arm = UrGeometry::UR5.to_chain().unwrap();
+    let poses: Vec<_> = qs.iter().map(|q| solver.fk(q)).collect();
+    let mut links = vec![UnitDualQuaternion::IDENTITY; arm.links().len()];
+    let mut columns = [[0.0; 6]; 6];
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/ur5.urdf");
+    let urdf_chain = chain::Chain::from_urdf_file(path, None, None).unwrap();
+    let model =
+        CollisionModel::from_urdf_file(path, &urdf_chain, &PackageMap::new(), MeshMode::Exact)
+            .unwrap();
+    let mut scratch = model.scratch();
+    // Warm up once, so lazily built state (if any) is not counted.
+    let _ = model.check(&qs[0], &mut scratch);
+
+    let mut sink = 0.0;
+    let counts = [
+        (
+            "fk",
+            allocations_in(|| qs.iter().for_each(|q| sink += arm.fk(q).unwrap().real().w)),
+        ),
+        (
+            "fk_all",
+            allocations_in(|| qs.iter().for_each(|q| arm.fk_all(q, &mut links).unwrap())),
+        ),
+        (
+            "jacobian",
+            allocations_in(|| {
+                qs.iter()
+                    .for_each(|q| sink += arm.jacobian(q, &mut columns).unwrap().real().w)
+            }),
+        ),
+        (
+            "solve_dh",
+            allocations_in(|| {
+                poses
+                    .iter()
+                    .for_each(|p| sink += solve_dh(&UrGeometry::UR5, p, 0.0).len() as f64)
+            }),
+        ),
+        (
+            "UrSolver::solve",
+            allocations_in(|| {
+                poses
+                    .iter()
+                    .for_each(|p| sink += solver.solve(p).len() as f64)
+            }),
+        ),
+        (
+            "UrSolver::nearest",
+            allocations_in(|| {
+                qs.iter().zip(&poses).for_each(|(q, p)| {
+                    sink += solver.nearest(p, q, &[1.0; 6]).map_or(0.0, |s| s.joints[0]);
+                })
+            }),
+        ),
+        (
+            "collides",
+            allocations_in(|| {
+                qs.iter().for_each(|q| {
+                    sink += f64::from(u8::from(model.collides(q, &mut scratch).unwrap().is_some()))
+                })
+            }),
+        ),
+        (
+            "check",
+            allocations_in(|| {
+                qs.iter()
+                    .for_each(|q| sink += model.check(q, &mut scratch).unwrap().min_distance)
+            }),
+        ),
+    ];
+    assert!(sink.is_finite());
+    // The counter does count: a heap vector is seen.
+    let seen = allocations_in(|| sink += std::hint::black_box(vec![1.0; 64])[0]);
+    assert!(seen >= 1, "the counting allocator saw no allocation");
+    for (name, count) in counts {
+        assert_eq!(
+            count,
+            0,
+            "{name} allocated {count} times over {} calls",
+            qs.len()
+        );
+    }
+}
