@@ -95,12 +95,63 @@ pub fn sin_cos_batch(q: &[f64], scale: f64) -> ([f64; SIN_COS_BATCH], [f64; SIN_
     if !x.iter().fold(true, |ok, v| ok & (v.abs() <= FAST_LIMIT)) {
         return sin_cos_batch_std(&x);
     }
+    // Four lanes at a time with `wide` (SSE2 / AVX / NEON as the target has): the compiler
+    // does not vectorise the scalar lane code by itself.
     let mut s = [0.0; SIN_COS_BATCH];
     let mut c = [0.0; SIN_COS_BATCH];
-    for ((xi, so), co) in x.iter().zip(&mut s).zip(&mut c) {
-        (*so, *co) = sin_cos_fast(*xi);
+    for ((xs, ss), cs) in x
+        .chunks_exact(4)
+        .zip(s.chunks_exact_mut(4))
+        .zip(c.chunks_exact_mut(4))
+    {
+        let lanes = wide::f64x4::new([xs[0], xs[1], xs[2], xs[3]]);
+        let (sv, cv) = sin_cos_x4(lanes);
+        ss.copy_from_slice(&sv.to_array());
+        cs.copy_from_slice(&cv.to_array());
     }
     (s, c)
+}
+
+/// [`sin_cos_fast`] on four lanes: the same reduction and kernel, the quadrant
+/// `m = k mod 4` taken with float arithmetic (`k − 4·⌊k/4⌋`, the floor by rounding
+/// `k/4 − 3/8`, which never ties) and applied with lane selects.
+#[inline(always)]
+fn sin_cos_x4(x: wide::f64x4) -> (wide::f64x4, wide::f64x4) {
+    use wide::f64x4;
+    let magic = f64x4::splat(ROUNDING_MAGIC);
+    let k = (x * f64x4::splat(TWO_OVER_PI) + magic) - magic;
+    let r =
+        ((x - k * f64x4::splat(PIO2_HI)) - k * f64x4::splat(PIO2_MID)) - k * f64x4::splat(PIO2_LO);
+    let z = r * r;
+    let sin_r = r + r
+        * z
+        * (f64x4::splat(S1)
+            + z * (f64x4::splat(S2)
+                + z * (f64x4::splat(S3)
+                    + z * (f64x4::splat(S4) + z * (f64x4::splat(S5) + z * f64x4::splat(S6))))));
+    let p = z
+        * (f64x4::splat(C1)
+            + z * (f64x4::splat(C2)
+                + z * (f64x4::splat(C3)
+                    + z * (f64x4::splat(C4) + z * (f64x4::splat(C5) + z * f64x4::splat(C6))))));
+    let one = f64x4::splat(1.0);
+    let hz = f64x4::splat(0.5) * z;
+    let w = one - hz;
+    let cos_r = w + (((one - w) - hz) + z * p);
+    let quarter = (k * f64x4::splat(0.25) - f64x4::splat(0.375) + magic) - magic;
+    let m = k - f64x4::splat(4.0) * quarter;
+    let (m1, m2, m3) = (
+        m.simd_eq(f64x4::splat(1.0)),
+        m.simd_eq(f64x4::splat(2.0)),
+        m.simd_eq(f64x4::splat(3.0)),
+    );
+    let odd = m1 | m3;
+    let negate_sin = m.simd_ge(f64x4::splat(2.0));
+    let negate_cos = m1 | m2;
+    let minus = f64x4::splat(-1.0);
+    let sin = odd.blend(cos_r, sin_r) * negate_sin.blend(minus, one);
+    let cos = odd.blend(sin_r, cos_r) * negate_cos.blend(minus, one);
+    (sin, cos)
 }
 
 /// The rare path of [`sin_cos_batch`]: the standard library, lane by lane.
