@@ -149,8 +149,8 @@ fn sin_cos_x4(x: wide::f64x4) -> (wide::f64x4, wide::f64x4) {
     let negate_sin = m.simd_ge(f64x4::splat(2.0));
     let negate_cos = m1 | m2;
     let minus = f64x4::splat(-1.0);
-    let sin = odd.blend(cos_r, sin_r) * negate_sin.blend(minus, one);
-    let cos = odd.blend(sin_r, cos_r) * negate_cos.blend(minus, one);
+    let sin = odd.select(cos_r, sin_r) * negate_sin.select(minus, one);
+    let cos = odd.select(sin_r, cos_r) * negate_cos.select(minus, one);
     (sin, cos)
 }
 
