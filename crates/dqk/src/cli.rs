@@ -385,10 +385,8 @@ fn run_fk(
     let format = format_of(args.text);
     if let Some(joints) = &args.joints {
         let q = parse_numbers(joints, "--joints").map_err(CliError::Usage)?;
-        task.compute(&q).map_err(|e| {
-            let names: Vec<&str> = task.chain().joints().iter().map(|j| j.name()).collect();
-            CliError::Usage(format!("--{e} ({})", names.join(", ")))
-        })?;
+        task.compute(&q)
+            .map_err(|e| joints_usage(&e, task.chain()))?;
         jsonl::write_one(&task, stdout, format)?;
         return Ok(0);
     }
@@ -400,6 +398,12 @@ fn run_fk(
         stderr,
         format,
     )
+}
+
+/// A `--joints` value the chain does not take, as a usage error that lists its joints.
+fn joints_usage(error: &dyn std::fmt::Display, chain: &chain::Chain) -> CliError {
+    let names: Vec<&str> = chain.joints().iter().map(|j| j.name()).collect();
+    CliError::Usage(format!("--{error} ({})", names.join(", ")))
 }
 
 fn run_ik(
@@ -489,10 +493,7 @@ fn run_check(
     let mut task = CheckTask::new(model);
     let format = format_of(args.text);
     if let Some(q) = one_shot {
-        task.check(&q).map_err(|e| {
-            let names: Vec<&str> = chain.joints().iter().map(|j| j.name()).collect();
-            CliError::Usage(format!("--{e} ({})", names.join(", ")))
-        })?;
+        task.check(&q).map_err(|e| joints_usage(&e, &chain))?;
         jsonl::write_one(&task, stdout, format)?;
         return Ok(0);
     }
