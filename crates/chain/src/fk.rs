@@ -76,7 +76,11 @@ impl Chain {
     #[inline]
     pub fn fk(&self, q: &[f64]) -> Result<UnitDualQuaternion, ChainError> {
         self.check_joint_count(q)?;
-        Ok(self.dq_tip.apply(self.dq_prefix(q)))
+        let mut t = UnitDualQuaternion::IDENTITY;
+        sweep(&self.dq_tip_steps, q, 0.5, |_, step, qk, s, c| {
+            t = step.apply_with(t, qk, s, c);
+        });
+        Ok(self.dq_tip_carried.apply(t))
     }
 
     /// The pose of every link in [`Chain::links`] order into `out`, in one pass.

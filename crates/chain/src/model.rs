@@ -275,6 +275,10 @@ pub struct Chain {
     pub(crate) tip_offset: UnitDualQuaternion,
     pub(crate) tip_offset_matrix: Iso,
     pub(crate) dq_steps: Vec<DqJointStep>,
+    /// The tip pose's steps with the coordinate-axis rotations carried to the end
+    /// ([`crate::steps::carried_rotation_steps`]).
+    pub(crate) dq_tip_steps: Vec<DqJointStep>,
+    pub(crate) dq_tip_carried: DqConstant,
     pub(crate) matrix_steps: Vec<MatrixJointStep>,
     pub(crate) dq_tip: DqConstant,
     pub(crate) matrix_tip: MatrixConstant,
@@ -304,6 +308,12 @@ impl Chain {
                 prismatic: !j.kind.is_rotational(),
             })
             .collect();
+        let motions: Vec<_> = joints
+            .iter()
+            .map(|j| (j.origin, j.axis, !j.kind.is_rotational()))
+            .collect();
+        let (dq_tip_steps, dq_tip_carried) =
+            crate::steps::carried_rotation_steps(&motions, tip_offset);
         let matrix_steps = joints
             .iter()
             .map(|j| MatrixJointStep {
@@ -322,6 +332,8 @@ impl Chain {
             tip_offset,
             tip_offset_matrix,
             dq_steps,
+            dq_tip_steps,
+            dq_tip_carried,
             matrix_steps,
         }
     }
