@@ -39,7 +39,8 @@ pub(crate) const NEAR_MISS: f64 = 1e-9;
 /// All closed-form solutions of `pose` (frame 0 → frame 6 of `geometry`'s DH model).
 ///
 /// `theta6_if_singular` is the θ6 used when the wrist is singular (sin θ5 ≈ 0), where only
-/// θ4 + θ6 is determined; pass the seed's θ6, or 0. Residuals are left `NaN` (see
+/// θ4 ± θ6 is determined; pass the seed's θ6, or 0. If the elbow cannot reach with it, the
+/// nearest θ6 with which it can is used instead. Residuals are left `NaN` (see
 /// [`crate::UrSolver::solve`] for the checked form, which also polishes the rare answer that
 /// lies on a reach boundary within rounding). No heap allocation; never NaN in the output
 /// angles. The geometry must satisfy [`UrGeometry::validate`].

@@ -84,7 +84,9 @@ impl core::fmt::Display for Branch {
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Singularity {
-    /// sin θ5 ≈ 0: θ4 and θ6 turn about one axis; θ6 was taken from the seed (or 0).
+    /// sin θ5 ≈ 0: θ4 and θ6 turn about one axis; θ6 was taken from the seed (or 0), or,
+    /// when the elbow cannot reach with that θ6, the nearest θ6 with which it can (the elbow
+    /// then stretched or folded, `elbow` set too).
     pub wrist: bool,
     /// The wrist centre is exactly `d4` from the base axis: the two θ1 roots merged.
     pub shoulder: bool,

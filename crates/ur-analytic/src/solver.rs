@@ -213,7 +213,8 @@ impl UrSolver {
     }
 
     /// All solutions of `pose` (chain base → chain tip), each mapped into the joint limits
-    /// and carrying its residual; in a wrist singularity θ6 is taken as 0.
+    /// and carrying its residual; in a wrist singularity θ6 is taken as 0 (or the nearest
+    /// θ6 the elbow can reach with, see [`crate::Singularity::wrist`]).
     ///
     /// ```
     /// use ur_analytic::{UrGeometry, UrSolver};
