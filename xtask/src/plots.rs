@@ -16,6 +16,24 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
+/// Draws the legend at `position` and writes the file: the last step of every plot.
+fn finish<'a, CT: CoordTranslate>(
+    mut chart: ChartContext<'a, SVGBackend<'a>, CT>,
+    root: &DrawingArea<SVGBackend<'a>, plotters::coord::Shift>,
+    position: SeriesLabelPosition,
+    path: &Path,
+) -> Result<(), ReportError> {
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 15))
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| plot_error(path, e))?;
+    root.present().map_err(|e| plot_error(path, e))
+}
+
 fn plot_error(path: &Path, e: impl std::fmt::Display) -> ReportError {
     ReportError::Plot {
         file: path.display().to_string(),
@@ -103,16 +121,7 @@ pub fn log_log(
                 .map_err(|e| plot_error(path, e))?;
         }
     }
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| plot_error(path, e))?;
-    root.present().map_err(|e| plot_error(path, e))?;
-    Ok(())
+    finish(chart, &root, SeriesLabelPosition::UpperLeft, path)
 }
 
 /// A grouped bar chart: one group per category, one bar per series (`values[c]` of each).
@@ -168,16 +177,7 @@ pub fn grouped_bars(
             .label(label.clone())
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], c.filled()));
     }
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| plot_error(path, e))?;
-    root.present().map_err(|e| plot_error(path, e))?;
-    Ok(())
+    finish(chart, &root, SeriesLabelPosition::UpperRight, path)
 }
 
 #[cfg(test)]

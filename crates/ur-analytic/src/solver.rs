@@ -249,7 +249,7 @@ impl UrSolver {
     }
 
     fn solve_with_theta6(&self, pose: &UnitDualQuaternion, theta6_joint: f64) -> IkSolutions {
-        let pose_dh = self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse();
+        let pose_dh = self.to_dh_frames(pose);
         let theta6_dh = self.map.sign[5] * theta6_joint + self.map.offset[5];
         let near_miss = if self.refine_on.is_some() {
             CALIBRATED_NEAR_MISS
@@ -335,7 +335,7 @@ impl UrSolver {
                     // (the `+` root has the smaller θ1 − ψ when d4 > 0).
                     let side = branch.shoulder.as_f64() * self.geometry.d4.signum();
                     let theta1 = pick.joints[0] - side * SHOULDER_NUDGE;
-                    let target_dh = self.base_to_dh.inverse() * target * self.dh_to_tip.inverse();
+                    let target_dh = self.to_dh_frames(&target);
                     let apart = solve_dh_at_theta1(
                         &self.geometry,
                         &target_dh,
@@ -389,6 +389,11 @@ impl UrSolver {
         out
     }
 
+    /// A pose in the chain's frames (base → tip) as the DH frames 0 → 6 see it.
+    fn to_dh_frames(&self, pose: &UnitDualQuaternion) -> UnitDualQuaternion {
+        self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse()
+    }
+
     /// The closed form for a pose in the chain's frames, in DH angles.
     fn closed_form(
         &self,
@@ -396,7 +401,7 @@ impl UrSolver {
         theta6_dh: f64,
         near_miss: f64,
     ) -> IkSolutions {
-        let pose_dh = self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse();
+        let pose_dh = self.to_dh_frames(pose);
         solve_dh_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss)
     }
 
