@@ -3,6 +3,7 @@
 use dq_core::{SIN_COS_BATCH as BATCH, UnitDualQuaternion, sin_cos_batch};
 use nalgebra::Matrix4;
 
+use crate::axis_steps::axis_product;
 use crate::steps::Iso;
 use crate::{Chain, ChainError};
 
@@ -76,6 +77,9 @@ impl Chain {
     #[inline]
     pub fn fk(&self, q: &[f64]) -> Result<UnitDualQuaternion, ChainError> {
         self.check_joint_count(q)?;
+        if let Some((steps, tip)) = &self.dq_tip_axis_steps {
+            return Ok(axis_product(steps, q, tip));
+        }
         let mut t = UnitDualQuaternion::IDENTITY;
         sweep(&self.dq_tip_steps, q, 0.5, |_, step, qk, s, c| {
             t = step.apply_with(t, qk, s, c);

@@ -27,6 +27,7 @@
 //! assert!((m[(1, 3)] - p[1]).abs() < 1e-15 && (m[(2, 3)] - p[2]).abs() < 1e-15);
 //! ```
 
+mod axis_steps;
 mod dh;
 mod error;
 mod fk;

@@ -2,6 +2,7 @@
 
 use dq_core::UnitDualQuaternion;
 
+use crate::axis_steps::{AxisStep, AxisTip};
 use crate::steps::{AxisKind, DqConstant, DqJointStep, Iso, MatrixConstant, MatrixJointStep};
 
 /// The type of a moving joint.
@@ -279,6 +280,9 @@ pub struct Chain {
     /// ([`crate::steps::carried_rotation_steps`]).
     pub(crate) dq_tip_steps: Vec<DqJointStep>,
     pub(crate) dq_tip_carried: DqConstant,
+    /// `dq_tip_steps` and `dq_tip_carried` as coordinate-axis data, when every one of them
+    /// is such a step.
+    pub(crate) dq_tip_axis_steps: Option<(Vec<AxisStep>, AxisTip)>,
     pub(crate) matrix_steps: Vec<MatrixJointStep>,
     pub(crate) dq_tip: DqConstant,
     pub(crate) matrix_tip: MatrixConstant,
@@ -312,8 +316,15 @@ impl Chain {
             .iter()
             .map(|j| (j.origin, j.axis, !j.kind.is_rotational()))
             .collect();
-        let (dq_tip_steps, dq_tip_carried) =
+        let (dq_tip_steps, carried_tip) =
             crate::steps::carried_rotation_steps(&motions, tip_offset);
+        let dq_tip_carried = DqConstant::of(carried_tip);
+        let dq_tip_axis_steps = dq_tip_steps
+            .iter()
+            .map(DqJointStep::as_axis_step)
+            .collect::<Option<Vec<_>>>()
+            .filter(|steps| !steps.is_empty())
+            .map(|steps| (steps, dq_tip_carried.as_axis_tip()));
         let matrix_steps = joints
             .iter()
             .map(|j| MatrixJointStep {
@@ -334,6 +345,7 @@ impl Chain {
             dq_steps,
             dq_tip_steps,
             dq_tip_carried,
+            dq_tip_axis_steps,
             matrix_steps,
         }
     }

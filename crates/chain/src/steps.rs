@@ -368,6 +368,61 @@ impl DqJointStep {
     }
 }
 
+impl DqJointStep {
+    /// This step as plain coordinate-axis data, if it is one: a revolute joint about a
+    /// coordinate axis behind an origin that only translates, along one axis or not at all.
+    pub(crate) fn as_axis_step(&self) -> Option<crate::axis_steps::AxisStep> {
+        let (turn, sign) = match self.axis {
+            _ if self.prismatic => return None,
+            AxisKind::X(sign) => (Axis::X, sign),
+            AxisKind::Y(sign) => (Axis::Y, sign),
+            AxisKind::Z(sign) => (Axis::Z, sign),
+            AxisKind::General(_) => return None,
+        };
+        if self.origin.rotation != DqRotation::Identity {
+            return None;
+        }
+        Some(crate::axis_steps::AxisStep {
+            shift: self.origin.translation.half_vector(),
+            turn,
+            sign,
+        })
+    }
+}
+
+impl DqTranslation {
+    /// Half the translation, as a vector.
+    fn half_vector(&self) -> [f64; 3] {
+        match *self {
+            Self::None => [0.0; 3],
+            Self::X(h) => [h, 0.0, 0.0],
+            Self::Y(h) => [0.0, h, 0.0],
+            Self::Z(h) => [0.0, 0.0, h],
+            Self::General(half) => [half.x, half.y, half.z],
+        }
+    }
+}
+
+impl DqConstant {
+    /// This constant for [`crate::axis_steps`]: as lane data when it rotates about a
+    /// coordinate axis (or not at all), else as itself.
+    pub(crate) fn as_axis_tip(&self) -> crate::axis_steps::AxisTip {
+        let h = core::f64::consts::FRAC_1_SQRT_2;
+        let turn = match self.rotation {
+            DqRotation::Identity => None,
+            DqRotation::Quarter(axis, negative) => Some((axis, h, if negative { -h } else { h })),
+            DqRotation::X(c, s) => Some((Axis::X, c, s)),
+            DqRotation::Y(c, s) => Some((Axis::Y, c, s)),
+            DqRotation::Z(c, s) => Some((Axis::Z, c, s)),
+            DqRotation::General(_) => return crate::axis_steps::AxisTip::Constant(*self),
+        };
+        crate::axis_steps::AxisTip::Lanes {
+            shift: self.translation.half_vector(),
+            turn,
+        }
+    }
+}
+
 /// The rotation part of a constant, as a matrix product.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum MatrixRotation {
@@ -582,7 +637,7 @@ fn snap_axis(v: [f64; 3]) -> [f64; 3] {
 pub(crate) fn carried_rotation_steps(
     joints: &[(UnitDualQuaternion, [f64; 3], bool)],
     tip_offset: UnitDualQuaternion,
-) -> (Vec<DqJointStep>, DqConstant) {
+) -> (Vec<DqJointStep>, UnitDualQuaternion) {
     let mut carried = Quaternion::IDENTITY;
     let mut steps = Vec::with_capacity(joints.len());
     for &(origin, axis, prismatic) in joints {
@@ -611,7 +666,7 @@ pub(crate) fn carried_rotation_steps(
         carried * tip_offset.real(),
         carried.rotate_vector(tip_offset.translation()),
     );
-    (steps, DqConstant::of(tip))
+    (steps, tip)
 }
 
 #[cfg(test)]
@@ -710,6 +765,6 @@ mod carried_rotation_tests {
             direct = direct * *origin * motion;
             carried = step.apply(carried, qk);
         }
-        assert!((direct * tip).approx_eq(carried_tip.apply(carried), 1e-15));
+        assert!((direct * tip).approx_eq(carried * carried_tip, 1e-15));
     }
 }

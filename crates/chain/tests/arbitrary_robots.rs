@@ -1,6 +1,8 @@
 //! Robots with arbitrary axes, prismatic joints and rpy origins: the dual-quaternion FK
 //! against the matrix reference, and both against a direct nalgebra `Isometry3` product
-//! over the URDF data (a third, independent path).
+//! over the URDF data (a third, independent path). Axis-aligned robots (coordinate axes,
+//! quarter-turn origins: the shape of DH tables and UR URDFs, whose tip FK runs as plain
+//! lane arithmetic) get a test of their own, at every joint count.
 
 mod common;
 
@@ -131,6 +133,59 @@ fn robot_and_joints() -> impl Strategy<Value = (Vec<Spec>, Vec<f64>)> {
     })
 }
 
+/// An origin rotation made of quarter turns (the octahedral rotations a DH table or a UR
+/// URDF writes), mostly, and now and then any rotation about one axis.
+fn quarter_turn_triple() -> impl Strategy<Value = [f64; 3]> {
+    let quarter = (-2i32..=2).prop_map(|k| f64::from(k) * std::f64::consts::FRAC_PI_2);
+    prop_oneof![
+        4 => prop::array::uniform3(quarter),
+        1 => (0usize..3, -3.2..3.2f64).prop_map(|(axis, angle)| {
+            let mut rpy = [0.0; 3];
+            rpy[axis] = angle;
+            rpy
+        }),
+    ]
+}
+
+fn axis_aligned_spec() -> impl Strategy<Value = Spec> {
+    let kind = prop_oneof![6 => Just("revolute"), 2 => Just("continuous"), 1 => Just("fixed")];
+    let length = -0.8..0.8f64;
+    let xyz = prop_oneof![
+        Just([0.0; 3]),
+        (0usize..3, length.clone()).prop_map(|(axis, l)| {
+            let mut v = [0.0; 3];
+            v[axis] = l;
+            v
+        }),
+        prop::array::uniform3(length),
+    ];
+    let axis = prop_oneof![
+        Just([1.0, 0.0, 0.0]),
+        Just([-1.0, 0.0, 0.0]),
+        Just([0.0, 1.0, 0.0]),
+        Just([0.0, -1.0, 0.0]),
+        Just([0.0, 0.0, 1.0]),
+        Just([0.0, 0.0, -2.5]),
+    ];
+    (kind, xyz, quarter_turn_triple(), axis).prop_map(|(kind, xyz, rpy, axis)| Spec {
+        kind,
+        xyz,
+        rpy,
+        axis,
+    })
+}
+
+/// Axis-aligned robots of 1 to 9 joints (so 6 and 7, which run unrolled, and the others),
+/// their joint values, and a tool to append or not (a general rotation: the tip constant is
+/// then not a coordinate-axis product).
+fn axis_aligned_robot() -> impl Strategy<Value = (Vec<Spec>, Vec<f64>, Option<[f64; 6]>)> {
+    prop::collection::vec(axis_aligned_spec(), 1..12).prop_flat_map(|specs| {
+        let n = specs.iter().filter(|s| s.kind != "fixed").count();
+        let tool = prop::option::of(prop::array::uniform6(-1.0..1.0f64));
+        (Just(specs), prop::collection::vec(-7.0..7.0f64, n), tool)
+    })
+}
+
 /// A hand-written test robot covering every joint and origin kind.
 const TEST_ROBOT: &str = r#"<robot name="mixed">
   <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="d"/>
@@ -217,5 +272,28 @@ proptest! {
             let want = isometry_fk(&specs[..=i], &q[..used]);
             prop_assert!(isometry_gap(arm.link_pose(&q, &link).unwrap(), &want) < 1e-12, "{}", link);
         }
+    }
+
+    #[test]
+    fn axis_aligned_robots_match_the_direct_product((specs, q, tool) in axis_aligned_robot()) {
+        prop_assume!(!q.is_empty());
+        let arm = Chain::from_urdf_str(&urdf_of(&specs), Some("l0"), None).unwrap();
+        let mut want = isometry_fk(&specs, &q);
+        let arm = match tool {
+            Some([x, y, z, r, p, w]) => {
+                let rotation = UnitQuaternion::from_euler_angles(r, p, w);
+                let offset = Isometry3::from_parts(Translation3::new(x, y, z), rotation);
+                want *= offset;
+                let qr = rotation.into_inner();
+                arm.with_tool(UnitDualQuaternion::from_rotation_translation(
+                    dq_core::Quaternion::new(qr.w, qr.i, qr.j, qr.k),
+                    [x, y, z],
+                ))
+            }
+            None => arm,
+        };
+        let pose = arm.fk(&q).unwrap();
+        prop_assert!(isometry_gap(pose, &want) < 1e-12, "dq vs nalgebra: {:e}", isometry_gap(pose, &want));
+        prop_assert!(dq_matrix_gap(pose, &arm.fk_matrix(&q).unwrap()) < 1e-12);
     }
 }

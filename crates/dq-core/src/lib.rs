@@ -50,5 +50,5 @@ pub use error::DqError;
 pub use nalgebra_interop::CONVERSION_TOLERANCE;
 pub use quaternion::Quaternion;
 pub use screw::Screw;
-pub use trig::{SIN_COS_BATCH, round_small, sin_cos, sin_cos_batch, wrap_angle};
+pub use trig::{SIN_COS_BATCH, round_small, sin_cos, sin_cos_array, sin_cos_batch, wrap_angle};
 pub use unit_dual_quaternion::UnitDualQuaternion;

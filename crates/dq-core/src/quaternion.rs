@@ -400,14 +400,15 @@ pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 impl Mul for Quaternion {
     type Output = Self;
-    /// The Hamilton product (16 multiplies).
+    /// The Hamilton product (16 multiplies). Each component sums its four products as two
+    /// pairs, so a chain of products waits on one multiply and two additions per step.
     #[inline]
     fn mul(self, r: Self) -> Self {
         Self::new(
-            self.w * r.w - self.x * r.x - self.y * r.y - self.z * r.z,
-            self.w * r.x + self.x * r.w + self.y * r.z - self.z * r.y,
-            self.w * r.y - self.x * r.z + self.y * r.w + self.z * r.x,
-            self.w * r.z + self.x * r.y - self.y * r.x + self.z * r.w,
+            (self.w * r.w - self.x * r.x) - (self.y * r.y + self.z * r.z),
+            (self.w * r.x + self.x * r.w) + (self.y * r.z - self.z * r.y),
+            (self.w * r.y - self.x * r.z) + (self.y * r.w + self.z * r.x),
+            (self.w * r.z + self.x * r.y) - (self.y * r.x - self.z * r.w),
         )
     }
 }

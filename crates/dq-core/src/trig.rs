@@ -37,12 +37,17 @@ const C4: f64 = -2.755_731_435_139_066_330_35e-7;
 const C5: f64 = 2.087_572_321_298_174_827_90e-9;
 const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
-/// Sine and cosine of `r` for |r| ≤ π/4.
+/// Sine and cosine of `r` for |r| ≤ π/4. The polynomials in `z = r²` are evaluated in
+/// Estrin's form (`z`, `z²` and the pairs of coefficients side by side) rather than Horner's:
+/// the same terms, a dependency chain half as long.
 #[inline(always)]
 fn kernel(r: f64) -> (f64, f64) {
     let z = r * r;
-    let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-    let p = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let z2 = z * z;
+    let sp = (S1 + z * S2) + z2 * ((S3 + z * S4) + z2 * (S5 + z * S6));
+    let s = r + r * z * sp;
+    let cp = (C1 + z * C2) + z2 * ((C3 + z * C4) + z2 * (C5 + z * C6));
+    let p = z * cp;
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let c = w + (((1.0 - w) - hz) + z * p);
@@ -95,62 +100,98 @@ pub fn sin_cos_batch(q: &[f64], scale: f64) -> ([f64; SIN_COS_BATCH], [f64; SIN_
     if !x.iter().fold(true, |ok, v| ok & (v.abs() <= FAST_LIMIT)) {
         return sin_cos_batch_std(&x);
     }
-    // Four lanes at a time with `wide` (SSE2 / AVX / NEON as the target has): the compiler
-    // does not vectorise the scalar lane code by itself.
+    // Two lanes at a time with `wide` (SSE2 on every x86-64, NEON on aarch64), and only as
+    // many pairs as there are angles: the compiler does not vectorise the scalar lane code
+    // by itself.
     let mut s = [0.0; SIN_COS_BATCH];
-    let mut c = [0.0; SIN_COS_BATCH];
+    let mut c = [1.0; SIN_COS_BATCH];
+    let pairs = q.len().min(SIN_COS_BATCH).div_ceil(2);
     for ((xs, ss), cs) in x
-        .chunks_exact(4)
-        .zip(s.chunks_exact_mut(4))
-        .zip(c.chunks_exact_mut(4))
+        .chunks_exact(2)
+        .zip(s.chunks_exact_mut(2))
+        .zip(c.chunks_exact_mut(2))
+        .take(pairs)
     {
-        let lanes = wide::f64x4::new([xs[0], xs[1], xs[2], xs[3]]);
-        let (sv, cv) = sin_cos_x4(lanes);
+        let (sv, cv) = sin_cos_x2(wide::f64x2::new([xs[0], xs[1]]));
         ss.copy_from_slice(&sv.to_array());
         cs.copy_from_slice(&cv.to_array());
     }
     (s, c)
 }
 
-/// [`sin_cos_fast`] on four lanes: the same reduction and kernel, the quadrant
+/// `(sin(scale·q[i]), cos(scale·q[i]))` for a fixed number of angles: [`sin_cos_batch`]
+/// with the loop unrolled at compile time and each pair of lanes loaded straight from `q`.
+///
+/// ```
+/// let (s, c) = dq_core::sin_cos_array(&[0.2, -1.0, 3.0], 0.5);
+/// assert_eq!((s[1], c[1]), dq_core::sin_cos(-0.5));
+/// assert!((c[2] - 1.5f64.cos()).abs() < 1e-16);
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn sin_cos_array<const N: usize>(q: &[f64; N], scale: f64) -> ([f64; N], [f64; N]) {
+    use wide::f64x2;
+    let mut s = [0.0; N];
+    let mut c = [1.0; N];
+    let mut fast = true;
+    for k in 0..N.div_ceil(2) {
+        let second = if 2 * k + 1 < N { q[2 * k + 1] } else { 0.0 };
+        let x = f64x2::new([q[2 * k], second]) * f64x2::splat(scale);
+        // `&`, not `&&`: no early exit, nothing to mispredict.
+        fast &= x.abs().simd_le(f64x2::splat(FAST_LIMIT)).all();
+        let (sv, cv) = sin_cos_x2(x);
+        let (sv, cv) = (sv.to_array(), cv.to_array());
+        s[2 * k] = sv[0];
+        c[2 * k] = cv[0];
+        if 2 * k + 1 < N {
+            s[2 * k + 1] = sv[1];
+            c[2 * k + 1] = cv[1];
+        }
+    }
+    if !fast {
+        for ((qi, si), ci) in q.iter().zip(&mut s).zip(&mut c) {
+            (*si, *ci) = (scale * qi).sin_cos();
+        }
+    }
+    (s, c)
+}
+
+/// [`sin_cos_fast`] on two lanes: the same reduction and kernel, the quadrant
 /// `m = k mod 4` taken with float arithmetic (`k − 4·⌊k/4⌋`, the floor by rounding
 /// `k/4 − 3/8`, which never ties) and applied with lane selects.
 #[inline(always)]
-fn sin_cos_x4(x: wide::f64x4) -> (wide::f64x4, wide::f64x4) {
-    use wide::f64x4;
-    let magic = f64x4::splat(ROUNDING_MAGIC);
-    let k = (x * f64x4::splat(TWO_OVER_PI) + magic) - magic;
+fn sin_cos_x2(x: wide::f64x2) -> (wide::f64x2, wide::f64x2) {
+    use wide::f64x2;
+    let magic = f64x2::splat(ROUNDING_MAGIC);
+    let k = (x * f64x2::splat(TWO_OVER_PI) + magic) - magic;
     let r =
-        ((x - k * f64x4::splat(PIO2_HI)) - k * f64x4::splat(PIO2_MID)) - k * f64x4::splat(PIO2_LO);
+        ((x - k * f64x2::splat(PIO2_HI)) - k * f64x2::splat(PIO2_MID)) - k * f64x2::splat(PIO2_LO);
     let z = r * r;
-    let sin_r = r + r
-        * z
-        * (f64x4::splat(S1)
-            + z * (f64x4::splat(S2)
-                + z * (f64x4::splat(S3)
-                    + z * (f64x4::splat(S4) + z * (f64x4::splat(S5) + z * f64x4::splat(S6))))));
-    let p = z
-        * (f64x4::splat(C1)
-            + z * (f64x4::splat(C2)
-                + z * (f64x4::splat(C3)
-                    + z * (f64x4::splat(C4) + z * (f64x4::splat(C5) + z * f64x4::splat(C6))))));
-    let one = f64x4::splat(1.0);
-    let hz = f64x4::splat(0.5) * z;
+    let z2 = z * z;
+    let estrin = |c: [f64; 6]| {
+        let [a, b, c, d, e, f] = c.map(f64x2::splat);
+        (a + z * b) + z2 * ((c + z * d) + z2 * (e + z * f))
+    };
+    let sin_r = r + r * z * estrin([S1, S2, S3, S4, S5, S6]);
+    let p = z * estrin([C1, C2, C3, C4, C5, C6]);
+    let one = f64x2::splat(1.0);
+    let hz = f64x2::splat(0.5) * z;
     let w = one - hz;
     let cos_r = w + (((one - w) - hz) + z * p);
-    let quarter = (k * f64x4::splat(0.25) - f64x4::splat(0.375) + magic) - magic;
-    let m = k - f64x4::splat(4.0) * quarter;
+    let quarter = (k * f64x2::splat(0.25) - f64x2::splat(0.375) + magic) - magic;
+    let m = k - f64x2::splat(4.0) * quarter;
     let (m1, m2, m3) = (
-        m.simd_eq(f64x4::splat(1.0)),
-        m.simd_eq(f64x4::splat(2.0)),
-        m.simd_eq(f64x4::splat(3.0)),
+        m.simd_eq(f64x2::splat(1.0)),
+        m.simd_eq(f64x2::splat(2.0)),
+        m.simd_eq(f64x2::splat(3.0)),
     );
     let odd = m1 | m3;
-    let negate_sin = m.simd_ge(f64x4::splat(2.0));
+    let negate_sin = m.simd_ge(f64x2::splat(2.0));
     let negate_cos = m1 | m2;
-    let minus = f64x4::splat(-1.0);
-    let sin = odd.select(cos_r, sin_r) * negate_sin.select(minus, one);
-    let cos = odd.select(sin_r, cos_r) * negate_cos.select(minus, one);
+    // Swap where odd, then flip sign bits.
+    let sign_bit = f64x2::splat(-0.0);
+    let sin = odd.select(cos_r, sin_r) ^ (negate_sin & sign_bit);
+    let cos = odd.select(sin_r, cos_r) ^ (negate_cos & sign_bit);
     (sin, cos)
 }
 
