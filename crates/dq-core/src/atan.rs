@@ -93,9 +93,93 @@ fn atan2_finite(y: f64, x: f64) -> f64 {
     a.copysign(y)
 }
 
+/// [`atan2`] of `N` pairs at once, two lanes at a time (`wide`: SSE2 on every x86-64, NEON
+/// on aarch64): `out[i] = atan2(y[i], x[i])`, lane for lane the same result as [`atan2`].
+///
+/// ```
+/// let a = dq_core::atan2_array(&[1.0, -2.0, 0.5], &[-1.0, 0.3, 0.0]);
+/// for (got, (y, x)) in a.iter().zip([(1.0, -1.0), (-2.0, 0.3), (0.5, 0.0)]) {
+///     assert_eq!(*got, dq_core::atan2(y, x));
+/// }
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn atan2_array<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    for ((o, y), x) in out.chunks_mut(2).zip(y.chunks(2)).zip(x.chunks(2)) {
+        let pair = |v: &[f64]| [v[0], v.get(1).copied().unwrap_or(v[0])];
+        let a = atan2_pair(pair(y), pair(x));
+        o.copy_from_slice(&a[..o.len()]);
+    }
+    out
+}
+
+/// [`atan2`] of two pairs in one pass of two-lane arithmetic: `[atan2(y[0], x[0]),
+/// atan2(y[1], x[1])]`, bit for bit as [`atan2`]. A closed-form inverse kinematics that
+/// carries its sines and cosines algebraically turns them into angles this way, two at a
+/// time, at the end.
+///
+/// ```
+/// let a = dq_core::atan2_pair([1.0, -2.0], [-1.0, 0.0]);
+/// assert_eq!(a, [dq_core::atan2(1.0, -1.0), dq_core::atan2(-2.0, 0.0)]);
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn atan2_pair(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+    use wide::f64x2;
+    let (yv, xv) = (f64x2::new(y), f64x2::new(x));
+    // Finite and not both zero (|x| + |y| is NaN, infinite or zero otherwise, and at worst
+    // overflows for huge finite pairs, which then take the exact path too), else the
+    // standard library.
+    let size = xv.abs() + yv.abs();
+    let regular = size.simd_le(f64x2::splat(f64::MAX)) & size.simd_gt(f64x2::splat(0.0));
+    if regular.all() {
+        atan2_x2(yv, xv).to_array()
+    } else {
+        atan2_pair_scalar(y, x)
+    }
+}
+
+/// The rare path of [`atan2_pair`] (a zero or non-finite pair), out of line.
+#[cold]
+#[inline(never)]
+fn atan2_pair_scalar(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+    [atan2(y[0], x[0]), atan2(y[1], x[1])]
+}
+
+/// [`atan2_finite`] on two lanes (finite, not both zero), its branches as lane arithmetic: the
+/// ordered pair by `min`/`max`, and each "`c − v` where the mask is set, else `v`" as `(mask & c) ± v`, which
+/// rounds exactly as the scalar form does.
+#[inline(always)]
+fn atan2_x2(y: wide::f64x2, x: wide::f64x2) -> wide::f64x2 {
+    use wide::f64x2;
+    let splat = f64x2::splat;
+    let sign = splat(-0.0);
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay.simd_gt(ax);
+    let (num, den) = (ax.fast_min(ay), ax.fast_max(ay));
+    let big = num.simd_gt(splat(TAN_PI_8) * den);
+    let (n, d) = (num - (big & den), den + (big & num));
+    let u = n / d;
+    let (hi, lo) = (big & splat(FRAC_PI_4), big & splat(PI_4_LO));
+    let z = u * u;
+    let w = z * z;
+    let c = AT.map(splat);
+    let s1 = z * (c[0] + w * (c[2] + w * (c[4] + w * (c[6] + w * (c[8] + w * c[10])))));
+    let s2 = w * (c[1] + w * (c[3] + w * (c[5] + w * (c[7] + w * c[9]))));
+    let tail = -u * (s1 + s2);
+    let a = hi + ((tail + lo) + u);
+    let a = (swap & splat(FRAC_PI_2)) + (a ^ (swap & sign));
+    // `x < 0` rather than its sign bit: at x = −0 the angle is π/2 either way.
+    let negative_x = x.simd_lt(splat(0.0));
+    let a = (negative_x & splat(PI)) + (a ^ (negative_x & sign));
+    // `a ≥ 0`: copy the sign of `y` onto it.
+    a | (y & sign)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::atan2;
+    use super::{atan2, atan2_array};
 
     #[test]
     fn agrees_with_std_on_a_dense_circle_and_rays() {
@@ -118,6 +202,28 @@ mod tests {
         for y in [1e-20, 3e-12, 1e-9] {
             let (got, want) = (atan2(y, 1.0), y.atan2(1.0));
             assert!((got - want).abs() <= 2.0 * f64::EPSILON * want);
+        }
+    }
+
+    #[test]
+    fn lanes_agree_with_the_scalar_form_bit_for_bit() {
+        let mut y = [0.0; 101];
+        let mut x = [0.0; 101];
+        for i in 0..101 {
+            let phi = -3.3 + 0.066 * i as f64;
+            let r = [1e-9, 0.7, 3.0, 1e150][i % 4];
+            (y[i], x[i]) = (r * phi.sin(), r * phi.cos());
+        }
+        for (a, (yi, xi)) in atan2_array(&y, &x).iter().zip(y.iter().zip(&x)) {
+            assert_eq!(a.to_bits(), atan2(*yi, *xi).to_bits(), "atan2({yi}, {xi})");
+        }
+        let special = atan2_array(
+            &[0.0, 1.0, f64::NAN, -0.0],
+            &[-1.0, f64::INFINITY, 1.0, 0.0],
+        );
+        let want = [atan2(0.0, -1.0), 0.0, f64::NAN, (-0.0f64).atan2(0.0)];
+        for (a, b) in special.iter().zip(want) {
+            assert!(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()));
         }
     }
 

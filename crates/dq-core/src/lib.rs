@@ -43,12 +43,14 @@ mod trig;
 mod udq_conversion;
 mod unit_dual_quaternion;
 
-pub use atan::atan2;
+pub use atan::{atan2, atan2_array, atan2_pair};
 pub use dual_number::DualNumber;
 pub use dual_quaternion::DualQuaternion;
 pub use error::DqError;
 pub use nalgebra_interop::CONVERSION_TOLERANCE;
 pub use quaternion::Quaternion;
 pub use screw::Screw;
-pub use trig::{SIN_COS_BATCH, round_small, sin_cos, sin_cos_array, sin_cos_batch, wrap_angle};
+pub use trig::{
+    SIN_COS_BATCH, round_small, sin_cos, sin_cos_array, sin_cos_batch, wrap_angle, wrap_angle_pair,
+};
 pub use unit_dual_quaternion::UnitDualQuaternion;

@@ -275,6 +275,29 @@ pub fn wrap_angle(angle: f64) -> f64 {
     }
 }
 
+/// [`wrap_angle`] of two angles in one pass of two-lane arithmetic, bit for bit the same.
+/// The angles must be below 2⁵¹ turns in magnitude (any sum of a few joint angles is).
+///
+/// ```
+/// use std::f64::consts::PI;
+/// let w = dq_core::wrap_angle_pair([3.0 * PI / 2.0, -PI]);
+/// assert_eq!(w, [dq_core::wrap_angle(3.0 * PI / 2.0), PI]);
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn wrap_angle_pair(angles: [f64; 2]) -> [f64; 2] {
+    use core::f64::consts::{PI, TAU};
+    use wide::f64x2;
+    let a = f64x2::new(angles);
+    let (magic, tau) = (f64x2::splat(ROUNDING_MAGIC), f64x2::splat(TAU));
+    let whole = (a * f64x2::splat(1.0 / TAU) + magic) - magic;
+    let wrapped = a - tau * whole;
+    let low = wrapped.simd_le(f64x2::splat(-PI));
+    let high = wrapped.simd_gt(f64x2::splat(PI));
+    // At most one of the two corrections applies; adding ±0 leaves the others unchanged.
+    ((wrapped + (low & tau)) - (high & tau)).to_array()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -342,6 +365,20 @@ mod tests {
             let w = wrap_angle(a);
             assert!(w > -core::f64::consts::PI && w <= core::f64::consts::PI);
             assert!(((a - w) / core::f64::consts::TAU).fract().abs() < 1e-9 || a.abs() > 1e15);
+        }
+    }
+
+    #[test]
+    fn wrap_lanes_agree_with_the_scalar_form() {
+        let angles: [f64; 41] = core::array::from_fn(|i| {
+            let k = i as f64 - 20.0;
+            k * core::f64::consts::FRAC_PI_2 + [0.0, 1e-12, -0.3][i % 3]
+        });
+        for pair in angles.chunks_exact(2) {
+            let w = wrap_angle_pair([pair[0], pair[1]]);
+            for (w, a) in w.iter().zip(pair) {
+                assert_eq!(w.to_bits(), wrap_angle(*a).to_bits(), "wrap({a})");
+            }
         }
     }
 

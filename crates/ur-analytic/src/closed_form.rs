@@ -66,57 +66,79 @@ pub fn solve_dh(
 /// [`solve_dh`] with the near-miss window (relative to the arm's size) within which a branch
 /// that just misses a reach boundary is still returned, on the boundary, for the caller to
 /// polish or refine on a true chain. Calibrated arms need a window of their calibration's size.
+#[inline]
 pub(crate) fn solve_dh_with_near_miss(
     geometry: &UrGeometry,
     pose: &UnitDualQuaternion,
     theta6_if_singular: f64,
     near_miss: f64,
 ) -> IkSolutions {
-    let Some(terms) = PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) else {
-        return IkSolutions::none(Unreachable::NonFinitePose);
-    };
-    let (p05, d4, slack) = (terms.p05, geometry.d4, terms.slack);
-    // θ1: the wrist centre p05 satisfies s1·x5 − c1·y5 = d4.
-    let radius2 = p05[0] * p05[0] + p05[1] * p05[1];
-    let disc = radius2 - d4 * d4;
-    // |r − |d4|| ≤ slack, written on r² − d4² = (r − |d4|)(r + |d4|).
-    let shoulder_slack = slack * (radius2.sqrt() + d4.abs());
-    let shoulder_near_miss = (slack + near_miss * terms.scale) * (radius2.sqrt() + d4.abs());
-    if disc < -shoulder_near_miss || radius2 == 0.0 {
-        return IkSolutions::none(Unreachable::WristCentreInsideShoulderCylinder {
-            radius: radius2.sqrt(),
-            d4: d4.abs(),
-        });
-    }
-    let shoulder_merged = disc <= shoulder_slack;
-    let root = if shoulder_merged { 0.0 } else { disc.sqrt() };
-
-    let mut out = IkSolutions::new();
-    let mut closest_cos3 = f64::INFINITY;
-    let shoulder_signs: &[Sign] = if shoulder_merged {
-        &[Sign::Positive]
-    } else {
-        &[Sign::Positive, Sign::Negative]
-    };
-    for &shoulder in shoulder_signs {
-        let k = shoulder.as_f64() * root;
-        let (c1, s1) = unit2(p05[0] * k - p05[1] * d4, p05[1] * k + p05[0] * d4);
-        terms.solve_shoulder(
-            shoulder,
-            shoulder_merged,
-            c1,
-            s1,
-            k,
-            &mut out,
-            &mut closest_cos3,
-        );
-    }
-    if out.is_empty() {
-        out.set_unreachable(Unreachable::ElbowOutOfReach {
-            cos_theta3: closest_cos3,
-        });
-    }
+    // The list is filled in place by a call that does not keep the reference, so the
+    // compiler can hand it the caller's own result slot (returning a list built inside would
+    // copy its 600 bytes on the way out, just after writing them).
+    let mut out = IkSolutions::EMPTY;
+    solve_dh_into(geometry, pose, theta6_if_singular, near_miss, &mut out);
     out
+}
+
+/// [`solve_dh_with_near_miss`] into the empty `out`.
+fn solve_dh_into(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta6_if_singular: f64,
+    near_miss: f64,
+    out: &mut IkSolutions,
+) {
+    match PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) {
+        None => out.set_unreachable(Unreachable::NonFinitePose),
+        Some(terms) => {
+            if !crate::regular::solve_regular(&terms, out) {
+                terms.solve_by_branches(out);
+            }
+        }
+    }
+}
+
+impl PoseTerms {
+    /// Every solution, one shoulder, wrist and elbow branch at a time, with the special cases
+    /// (merged roots, singular wrist, boundary elbows) each handled where it arises.
+    #[inline(never)]
+    pub(crate) fn solve_by_branches(&self, out: &mut IkSolutions) {
+        let (p05, d4, slack) = (self.p05, self.geometry.d4, self.slack);
+        // θ1: the wrist centre p05 satisfies s1·x5 − c1·y5 = d4.
+        let radius2 = p05[0] * p05[0] + p05[1] * p05[1];
+        let disc = radius2 - d4 * d4;
+        // |r − |d4|| ≤ slack, written on r² − d4² = (r − |d4|)(r + |d4|).
+        let shoulder_slack = slack * (radius2.sqrt() + d4.abs());
+        let shoulder_near_miss =
+            (slack + self.near_miss * self.scale) * (radius2.sqrt() + d4.abs());
+        if disc < -shoulder_near_miss || radius2 == 0.0 {
+            out.set_unreachable(Unreachable::WristCentreInsideShoulderCylinder {
+                radius: radius2.sqrt(),
+                d4: d4.abs(),
+            });
+            return;
+        }
+        let shoulder_merged = disc <= shoulder_slack;
+        let root = if shoulder_merged { 0.0 } else { disc.sqrt() };
+
+        let mut closest_cos3 = f64::INFINITY;
+        let shoulder_signs: &[Sign] = if shoulder_merged {
+            &[Sign::Positive]
+        } else {
+            &[Sign::Positive, Sign::Negative]
+        };
+        for &shoulder in shoulder_signs {
+            let k = shoulder.as_f64() * root;
+            let (c1, s1) = unit2(p05[0] * k - p05[1] * d4, p05[1] * k + p05[0] * d4);
+            self.solve_shoulder(shoulder, shoulder_merged, c1, s1, k, out, &mut closest_cos3);
+        }
+        if out.is_empty() {
+            out.set_unreachable(Unreachable::ElbowOutOfReach {
+                cos_theta3: closest_cos3,
+            });
+        }
+    }
 }
 
 /// The solutions of one shoulder branch with θ1 given (the refinement of calibrated arms
@@ -141,24 +163,24 @@ pub(crate) fn solve_dh_at_theta1(
 }
 
 /// What every shoulder branch of one pose shares.
-struct PoseTerms {
-    geometry: UrGeometry,
+pub(crate) struct PoseTerms {
+    pub(crate) geometry: UrGeometry,
     /// The pose's rotation and its first two columns.
-    r: Quaternion,
-    n: [f64; 3],
-    o: [f64; 3],
+    pub(crate) r: Quaternion,
+    pub(crate) n: [f64; 3],
+    pub(crate) o: [f64; 3],
     /// The wrist centre (frame-5 origin).
-    p05: [f64; 3],
+    pub(crate) p05: [f64; 3],
     /// The arm's size and the rounding slack of its reach conditions (metres).
-    scale: f64,
-    slack: f64,
-    near_miss: f64,
-    theta6_if_singular: f64,
+    pub(crate) scale: f64,
+    pub(crate) slack: f64,
+    pub(crate) near_miss: f64,
+    pub(crate) theta6_if_singular: f64,
 }
 
 impl PoseTerms {
     /// The shared terms, or `None` for a non-finite pose or hint.
-    fn new(
+    pub(crate) fn new(
         geometry: &UrGeometry,
         pose: &UnitDualQuaternion,
         theta6_if_singular: f64,

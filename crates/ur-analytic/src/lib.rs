@@ -26,6 +26,7 @@ mod error;
 mod geometry;
 mod recognise;
 mod refine;
+mod regular;
 mod solution;
 mod solver;
 

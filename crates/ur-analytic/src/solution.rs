@@ -286,6 +286,9 @@ impl IkSolutions {
         }
     }
 
+    /// The empty list, as a constant (copying it is cheaper than building it).
+    pub(crate) const EMPTY: Self = Self::new();
+
     /// An empty list with the reason.
     ///
     /// ```
@@ -318,6 +321,16 @@ impl IkSolutions {
         self.len += 1;
         self.unreachable = None;
         true
+    }
+
+    /// Writes `solution` after the kept ones and keeps it only when `keep`: without a
+    /// branch on `keep`, for callers that fill all branches of a pose and whose reach pattern
+    /// varies from pose to pose. Ignored when the list is full.
+    pub(crate) fn push_if(&mut self, solution: IkSolution, keep: bool) {
+        if let Some(slot) = self.items.get_mut(self.len) {
+            *slot = solution;
+            self.len += usize::from(keep);
+        }
     }
 
     /// Records why the list is empty (kept only while it is empty).
