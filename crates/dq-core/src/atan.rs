@@ -30,14 +30,18 @@ const AT: [f64; 11] = [
     1.628_582_011_536_578_236_23e-2,
 ];
 
-/// `atan(t) - t` for |t| ≤ 7/16, split into even/odd halves for shorter dependency chains.
+/// `atan(t) - t` for |t| ≤ 7/16: `−t·z·P(z)` with `z = t²` and `P` the fdlibm polynomial,
+/// evaluated in Estrin's form (pairs of coefficients, then powers `z²`, `z⁴`, `z⁸`) for a
+/// dependency chain about half as long as Horner's.
 #[inline(always)]
 fn atan_poly_tail(t: f64) -> f64 {
     let z = t * t;
-    let w = z * z;
-    let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
-    let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
-    -t * (s1 + s2)
+    let (z2, z4) = (z * z, (z * z) * (z * z));
+    let z8 = z4 * z4;
+    let pair = |k: usize| AT[k] + z * AT[k + 1];
+    let low = (pair(0) + z2 * pair(2)) + z4 * (pair(4) + z2 * pair(6));
+    let high = pair(8) + z2 * AT[10];
+    -t * (z * (low + z8 * high))
 }
 
 /// tan(π/8): above it, `atan t = π/4 + atan((t − 1)/(t + 1))` with |(t − 1)/(t + 1)| ≤ tan(π/8),
@@ -162,12 +166,15 @@ fn atan2_x2(y: wide::f64x2, x: wide::f64x2) -> wide::f64x2 {
     let (n, d) = (num - (big & den), den + (big & num));
     let u = n / d;
     let (hi, lo) = (big & splat(FRAC_PI_4), big & splat(PI_4_LO));
+    // The same Estrin form as `atan_poly_tail`.
     let z = u * u;
-    let w = z * z;
+    let (z2, z4) = (z * z, (z * z) * (z * z));
+    let z8 = z4 * z4;
     let c = AT.map(splat);
-    let s1 = z * (c[0] + w * (c[2] + w * (c[4] + w * (c[6] + w * (c[8] + w * c[10])))));
-    let s2 = w * (c[1] + w * (c[3] + w * (c[5] + w * (c[7] + w * c[9]))));
-    let tail = -u * (s1 + s2);
+    let pair = |k: usize| c[k] + z * c[k + 1];
+    let low = (pair(0) + z2 * pair(2)) + z4 * (pair(4) + z2 * pair(6));
+    let high = pair(8) + z2 * c[10];
+    let tail = -u * (z * (low + z8 * high));
     let a = hi + ((tail + lo) + u);
     let a = (swap & splat(FRAC_PI_2)) + (a ^ (swap & sign));
     // `x < 0` rather than its sign bit: at x = −0 the angle is π/2 either way.

@@ -92,7 +92,9 @@ fn solve_dh_into(
     match PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) {
         None => out.set_unreachable(Unreachable::NonFinitePose),
         Some(terms) => {
-            if !crate::regular::solve_regular(&terms, out) {
+            // By value: the fast path keeps the terms in registers; only the rare fallback
+            // needs them in memory.
+            if !crate::regular::solve_regular(terms, out) {
                 terms.solve_by_branches(out);
             }
         }
@@ -163,6 +165,7 @@ pub(crate) fn solve_dh_at_theta1(
 }
 
 /// What every shoulder branch of one pose shares.
+#[derive(Clone, Copy)]
 pub(crate) struct PoseTerms {
     pub(crate) geometry: UrGeometry,
     /// The pose's rotation and its first two columns.

@@ -53,7 +53,7 @@ fn wrap(a: f64x2) -> f64x2 {
 /// pose is regular; else leaves `out` untouched and returns `false` (the caller then solves
 /// it branch by branch).
 #[inline]
-pub(crate) fn solve_regular(terms: &PoseTerms, out: &mut IkSolutions) -> bool {
+pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     let PoseTerms {
         geometry,
         r,
@@ -64,7 +64,7 @@ pub(crate) fn solve_regular(terms: &PoseTerms, out: &mut IkSolutions) -> bool {
         slack,
         near_miss,
         ..
-    } = *terms;
+    } = terms;
     let UrGeometry {
         d1, a2, a3, d4, d5, ..
     } = geometry;
@@ -79,7 +79,13 @@ pub(crate) fn solve_regular(terms: &PoseTerms, out: &mut IkSolutions) -> bool {
     let root = disc.sqrt();
     let k = f64x2::new([root, -root]);
     let (x5, y5) = (splat(p05[0]), splat(p05[1]));
-    let (c1, s1) = unit2(x5 * k - y5 * splat(d4), y5 * k + x5 * splat(d4));
+    // |(x5·k − y5·d4, y5·k + x5·d4)|² = (x5² + y5²)(k² + d4²) = radius², so the division by
+    // the radius² (ready early) normalises without a square root on the way.
+    let inv_radius2 = splat(1.0 / radius2);
+    let (c1, s1) = (
+        (x5 * k - y5 * splat(d4)) * inv_radius2,
+        (y5 * k + x5 * splat(d4)) * inv_radius2,
+    );
 
     // Rotation of Q1⁻¹ · pose, e = Rx(π/2)* · Rz(θ1/2)* · r, with the half angle of θ1 by
     // the better-conditioned identity (as the branch-by-branch code).
@@ -225,7 +231,7 @@ mod tests {
                 let terms = PoseTerms::new(&geometry, &pose, 0.0, NEAR_MISS).unwrap();
                 let (mut fast, mut slow) = (IkSolutions::new(), IkSolutions::new());
                 terms.solve_by_branches(&mut slow);
-                if !solve_regular(&terms, &mut fast) {
+                if !solve_regular(terms, &mut fast) {
                     assert!(fast.is_empty());
                     continue;
                 }
@@ -235,10 +241,12 @@ mod tests {
                 for (a, b) in fast.iter().zip(slow.iter()) {
                     assert_eq!((a.branch, a.singularity), (b.branch, b.singularity));
                     // Each reproduces the pose; the two agree to rounding, amplified near the
-                    // elbow singularity by 1/|sin θ3| (θ3's own conditioning).
+                    // elbow and wrist singularities (the Jacobian's determinant is
+                    // proportional to sin θ3 · sin θ5).
                     let (dt, dr) = solver.fk(&a.joints).distance(pose);
                     assert!(dt.max(dr) < 1e-12, "{name} {q:?}: residual {dt:e} {dr:e}");
-                    let bound = 1e-12 + 1e-14 / a.joints[2].sin().abs();
+                    let conditioning = (a.joints[2].sin() * a.joints[4].sin()).abs();
+                    let bound = 1e-12 + 1e-14 / conditioning;
                     for (x, y) in a.joints.iter().zip(b.joints) {
                         let gap = crate::wrap_angle(x - y).abs();
                         assert!(
@@ -267,7 +275,7 @@ mod tests {
         ] {
             let terms = PoseTerms::new(&UrGeometry::UR5, &solver.fk(&q), 0.0, NEAR_MISS).unwrap();
             let mut out = IkSolutions::new();
-            assert!(!solve_regular(&terms, &mut out));
+            assert!(!solve_regular(terms, &mut out));
             assert!(out.is_empty());
         }
     }
