@@ -124,7 +124,12 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     let (sin6, cos6) = (ez * ey + ew * ex, ew * ey - ez * ex);
     let theta6 = atan2(sin6, cos6);
     let theta234 = atan2(ez * ey - ew * ex, ew * ey + ez * ex);
-    let theta6 = [wrap(theta6).to_array(), wrap(theta6 + splat(PI)).to_array()];
+    // atan2 gives [−π, π]: the wrapped angle is π at −π; turned by π, it is in [0, 2π].
+    let pi = splat(PI);
+    let theta6 = [
+        theta6.simd_eq(-pi).select(pi, theta6).to_array(),
+        wrap(theta6 + pi).to_array(),
+    ];
     let unscale = one / (cos_half * sin_half);
     let (s6, c6) = (sin6 * unscale, cos6 * unscale);
 
@@ -173,6 +178,7 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         }
     }
 
+    let mut writer = out.kept_writer();
     for (lane, shoulder) in SHOULDERS.into_iter().enumerate() {
         for (wrist, wrist_sign) in [Sign::Negative, Sign::Positive].into_iter().enumerate() {
             // θ5 = ±β with β ∈ [0, π]: only −π needs wrapping.
@@ -196,10 +202,11 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
                     singularity: Singularity::default(),
                     residual: f64::NAN,
                 };
-                out.push_if(solution, reachable[wrist][lane]);
+                writer.push(solution, reachable[wrist][lane]);
             }
         }
     }
+    writer.finish();
     if out.is_empty() {
         out.set_unreachable(Unreachable::ElbowOutOfReach {
             cos_theta3: closest_cos3,

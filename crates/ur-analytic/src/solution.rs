@@ -242,6 +242,32 @@ pub struct IkSolutions {
     unreachable: Option<Unreachable>,
 }
 
+/// See [`IkSolutions::kept_writer`].
+pub(crate) struct KeptWriter<'a> {
+    list: &'a mut IkSolutions,
+    len: usize,
+}
+
+impl KeptWriter<'_> {
+    /// Writes `solution` after the kept ones; keeps it when `keep`. Ignored when full.
+    #[inline(always)]
+    pub(crate) fn push(&mut self, solution: IkSolution, keep: bool) {
+        if let Some(slot) = self.list.items.get_mut(self.len) {
+            *slot = solution;
+            self.len += usize::from(keep);
+        }
+    }
+
+    /// Sets the list's length to the kept solutions.
+    #[inline(always)]
+    pub(crate) fn finish(self) {
+        self.list.len = self.len;
+        if self.len > 0 {
+            self.list.unreachable = None;
+        }
+    }
+}
+
 const EMPTY_SOLUTION: IkSolution = IkSolution {
     joints: [0.0; 6],
     branch: Branch {
@@ -323,13 +349,13 @@ impl IkSolutions {
         true
     }
 
-    /// Writes `solution` after the kept ones and keeps it only when `keep`: without a
-    /// branch on `keep`, for callers that fill all branches of a pose and whose reach pattern
-    /// varies from pose to pose. Ignored when the list is full.
-    pub(crate) fn push_if(&mut self, solution: IkSolution, keep: bool) {
-        if let Some(slot) = self.items.get_mut(self.len) {
-            *slot = solution;
-            self.len += usize::from(keep);
+    /// A writer that appends solutions to this empty list and keeps each only when told to,
+    /// without a branch on it (for callers that fill all branches of a pose, whose reach
+    /// pattern varies from pose to pose); the length is set when it finishes.
+    pub(crate) fn kept_writer(&mut self) -> KeptWriter<'_> {
+        KeptWriter {
+            len: self.len,
+            list: self,
         }
     }
 
