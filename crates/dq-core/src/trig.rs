@@ -1,4 +1,5 @@
-//! Fast, accurate `sin`/`cos` of one angle at once.
+//! Fast, accurate `sin`/`cos`, of one angle or of a joint vector two lanes at a time, and
+//! angle wrapping.
 //!
 //! Forward kinematics needs one sine/cosine pair per joint, and a libm `sin_cos` call costs
 //! about as much as the whole rest of a six-joint product. The standard library offers no
@@ -7,7 +8,9 @@
 //! polynomials of fdlibm's `__kernel_sin` / `__kernel_cos` (coefficients published by Sun
 //! Microsystems with fdlibm, freely usable). The result is within about one unit in the
 //! last place of the correctly rounded value for |x| ≤ 1e5; larger or non-finite arguments
-//! fall back to the standard library.
+//! fall back to the standard library. The lane forms ([`sin_cos_batch`], [`sin_cos_array`],
+//! [`wrap_angle_pair`]) use `wide`'s two-lane vectors (SSE2 on every x86-64, NEON on
+//! aarch64) and give the same bits as the scalar forms.
 
 // The constants are fdlibm's published values, kept digit for digit.
 #![allow(clippy::excessive_precision, clippy::neg_cmp_op_on_partial_ord)]

@@ -487,7 +487,7 @@ impl UnitDualQuaternion {
         let v = rel.vector();
         let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         // 2·atan2(|v|, |w|) is accurate at both small and large angles.
-        let angle = 2.0 * s.atan2(rel.w.abs());
+        let angle = 2.0 * crate::atan2(s, rel.w.abs());
         let (ta, tb) = (self.translation(), other.translation());
         let d = [tb[0] - ta[0], tb[1] - ta[1], tb[2] - ta[2]];
         (angle, (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
