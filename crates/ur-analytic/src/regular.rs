@@ -30,13 +30,6 @@ fn splat(v: f64) -> f64x2 {
     f64x2::splat(v)
 }
 
-/// `(a, b) / |(a, b)|` on lanes (as the scalar `unit2`).
-#[inline(always)]
-fn unit2(a: f64x2, b: f64x2) -> (f64x2, f64x2) {
-    let inv = splat(1.0) / (a * a + b * b).sqrt();
-    (a * inv, b * inv)
-}
-
 /// `atan2(y, x)` lane by lane.
 #[inline(always)]
 fn atan2(y: f64x2, x: f64x2) -> f64x2 {
@@ -88,13 +81,16 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     );
 
     // Rotation of Q1⁻¹ · pose, e = Rx(π/2)* · Rz(θ1/2)* · r, with the half angle of θ1 by
-    // the better-conditioned identity (as the branch-by-branch code).
+    // the better-conditioned identity (as the branch-by-branch code) but left unnormalised:
+    // (ch, sh) = λ·(cos, sin)(θ1/2) with λ² = 2 ± 2·c1 ∈ [2, 4]. Every later use of e is
+    // a ratio or an angle, where λ cancels, so no square root and division wait here.
     let one = splat(1.0);
     let right_half = c1.simd_ge(splat(0.0));
-    let (ch, sh) = unit2(
+    let (ch, sh) = (
         right_half.select(one + c1, s1),
         right_half.select(s1, one - c1),
     );
+    let scale2 = ch * ch + sh * sh;
     let (w, x, y, z) = (splat(r.w), splat(r.x), splat(r.y), splat(r.z));
     let (w1, x1, y1, z1) = (
         ch * w + sh * z,
@@ -109,14 +105,15 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         h * y1 + h * z1,
         h * z1 - h * y1,
     );
-    // e = Rz(θ234)·Ry(−θ5)·Rz(θ6): (ew, ez) = cos(θ5/2)·(cos, sin)σ and
-    // (ey, −ex) = sin(θ5/2)·(cos, sin)δ, σ = (θ234 + θ6)/2, δ = (θ234 − θ6)/2.
-    let sin_half = (ex * ex + ey * ey).sqrt();
-    let cos_half = (ew * ew + ez * ez).sqrt();
-    let limit = splat(WRIST_SINGULAR);
-    if (sin_half.simd_le(limit) | cos_half.simd_le(limit)).any() {
+    // e/λ = Rz(θ234)·Ry(−θ5)·Rz(θ6): (ew, ez) = λ·cos(θ5/2)·(cos, sin)σ and
+    // (ey, −ex) = λ·sin(θ5/2)·(cos, sin)δ, σ = (θ234 + θ6)/2, δ = (θ234 − θ6)/2.
+    let (sin2, cos2) = (ex * ex + ey * ey, ew * ew + ez * ez);
+    // Wrist singular: sin or cos of θ5/2 at most WRIST_SINGULAR (compared squared, × λ²).
+    let limit = splat(WRIST_SINGULAR * WRIST_SINGULAR) * scale2;
+    if (sin2.simd_le(limit) | cos2.simd_le(limit)).any() {
         return false;
     }
+    let (sin_half, cos_half) = (sin2.sqrt(), cos2.sqrt());
     let theta1 = atan2(s1, c1).to_array();
     let beta = (splat(2.0) * atan2(sin_half, cos_half)).to_array();
     // θ6 = σ − δ and θ234 = σ + δ, from the products of their sines and cosines (scaled by

@@ -239,7 +239,11 @@ pub const MAX_SOLUTIONS: usize = 8;
 pub struct IkSolutions {
     items: [IkSolution; MAX_SOLUTIONS],
     len: usize,
-    unreachable: Option<Unreachable>,
+    /// Why the list is empty, when `has_reason` (kept as a flag beside the value rather than
+    /// an `Option`, so that the empty list is all zero bits and is written with zeroing
+    /// stores instead of copied from a template).
+    reason: Unreachable,
+    has_reason: bool,
 }
 
 /// See [`IkSolutions::kept_writer`].
@@ -263,7 +267,7 @@ impl KeptWriter<'_> {
     pub(crate) fn finish(self) {
         self.list.len = self.len;
         if self.len > 0 {
-            self.list.unreachable = None;
+            self.list.has_reason = false;
         }
     }
 }
@@ -280,13 +284,15 @@ const EMPTY_SOLUTION: IkSolution = IkSolution {
         shoulder: false,
         elbow: false,
     },
-    residual: f64::NAN,
+    // All zero bits (never read: only the first `len` places are), so an empty list is
+    // written with zeroing stores rather than copied from a template.
+    residual: 0.0,
 };
 
 /// Two lists are equal when they hold the same solutions (bit for bit) and the same reason.
 impl PartialEq for IkSolutions {
     fn eq(&self, other: &Self) -> bool {
-        self.as_slice() == other.as_slice() && self.unreachable == other.unreachable
+        self.as_slice() == other.as_slice() && self.unreachable() == other.unreachable()
     }
 }
 
@@ -308,7 +314,8 @@ impl IkSolutions {
         Self {
             items: [EMPTY_SOLUTION; MAX_SOLUTIONS],
             len: 0,
-            unreachable: None,
+            reason: Unreachable::NonFinitePose,
+            has_reason: false,
         }
     }
 
@@ -325,7 +332,8 @@ impl IkSolutions {
     #[must_use]
     pub const fn none(reason: Unreachable) -> Self {
         let mut s = Self::new();
-        s.unreachable = Some(reason);
+        s.reason = reason;
+        s.has_reason = true;
         s
     }
 
@@ -345,7 +353,7 @@ impl IkSolutions {
         }
         self.items[self.len] = solution;
         self.len += 1;
-        self.unreachable = None;
+        self.has_reason = false;
         true
     }
 
@@ -369,7 +377,8 @@ impl IkSolutions {
     /// ```
     pub fn set_unreachable(&mut self, reason: Unreachable) {
         if self.len == 0 {
-            self.unreachable = Some(reason);
+            self.reason = reason;
+            self.has_reason = true;
         }
     }
 
@@ -403,7 +412,11 @@ impl IkSolutions {
     /// ```
     #[must_use]
     pub const fn unreachable(&self) -> Option<Unreachable> {
-        self.unreachable
+        if self.has_reason {
+            Some(self.reason)
+        } else {
+            None
+        }
     }
 
     /// The solutions as a slice.
