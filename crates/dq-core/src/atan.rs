@@ -144,6 +144,22 @@ pub fn atan2_pair(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     }
 }
 
+/// [`atan2_pair`] without its test for zero or non-finite pairs: bit for bit the same for
+/// finite pairs that are not both zero; for any other pair the lane is unspecified (`(0, 0)`
+/// gives NaN). For callers whose pairs are regular by construction and who check the
+/// results (a sum of the angles is finite exactly when each is).
+///
+/// ```
+/// let a = dq_core::atan2_pair_regular([1.0, -2.0], [-1.0, 0.0]);
+/// assert_eq!(a, dq_core::atan2_pair([1.0, -2.0], [-1.0, 0.0]));
+/// assert!(dq_core::atan2_pair_regular([0.0, 1.0], [0.0, 1.0])[0].is_nan());
+/// ```
+#[inline(always)]
+#[must_use]
+pub fn atan2_pair_regular(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+    atan2_x2(wide::f64x2::new(y), wide::f64x2::new(x)).to_array()
+}
+
 /// The rare path of [`atan2_pair`] (a zero or non-finite pair), out of line.
 #[cold]
 #[inline(never)]

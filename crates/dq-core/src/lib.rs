@@ -43,7 +43,7 @@ mod trig;
 mod udq_conversion;
 mod unit_dual_quaternion;
 
-pub use atan::{atan2, atan2_array, atan2_pair};
+pub use atan::{atan2, atan2_array, atan2_pair, atan2_pair_regular};
 pub use dual_number::DualNumber;
 pub use dual_quaternion::DualQuaternion;
 pub use error::DqError;

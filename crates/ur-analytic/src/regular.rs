@@ -16,7 +16,7 @@
 
 use core::f64::consts::PI;
 
-use dq_core::{atan2_pair, wrap_angle_pair};
+use dq_core::{atan2_pair_regular, wrap_angle_pair};
 use wide::f64x2;
 
 use crate::closed_form::{PoseTerms, WRIST_SINGULAR};
@@ -30,10 +30,14 @@ fn splat(v: f64) -> f64x2 {
     f64x2::splat(v)
 }
 
-/// `atan2(y, x)` lane by lane.
+/// `atan2(y, x)` lane by lane, for pairs that are finite and not both zero by construction;
+/// adds the angles to `check`, which stays finite exactly when every angle is (a degenerate
+/// pair gives NaN).
 #[inline(always)]
-fn atan2(y: f64x2, x: f64x2) -> f64x2 {
-    f64x2::new(atan2_pair(y.to_array(), x.to_array()))
+fn atan2(y: f64x2, x: f64x2, check: &mut f64x2) -> f64x2 {
+    let angle = f64x2::new(atan2_pair_regular(y.to_array(), x.to_array()));
+    *check += angle;
+    angle
 }
 
 /// [`dq_core::wrap_angle`] lane by lane.
@@ -114,13 +118,14 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         return false;
     }
     let (sin_half, cos_half) = (sin2.sqrt(), cos2.sqrt());
-    let theta1 = atan2(s1, c1).to_array();
-    let beta = (splat(2.0) * atan2(sin_half, cos_half)).to_array();
+    let mut check = splat(0.0);
+    let theta1 = atan2(s1, c1, &mut check).to_array();
+    let beta = (splat(2.0) * atan2(sin_half, cos_half, &mut check)).to_array();
     // θ6 = σ − δ and θ234 = σ + δ, from the products of their sines and cosines (scaled by
     // cos(θ5/2)·sin(θ5/2), which atan2 does not see); the wrist flip adds π to both.
     let (sin6, cos6) = (ez * ey + ew * ex, ew * ey - ez * ex);
-    let theta6 = atan2(sin6, cos6);
-    let theta234 = atan2(ez * ey - ew * ex, ew * ey + ez * ex);
+    let theta6 = atan2(sin6, cos6, &mut check);
+    let theta234 = atan2(ez * ey - ew * ex, ew * ey + ez * ex, &mut check);
     // atan2 gives [−π, π]: the wrapped angle is π at −π; turned by π, it is in [0, 2π].
     let pi = splat(PI);
     let theta6 = [
@@ -145,10 +150,15 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         let py = (splat(p05[2]) + d5v * (sign * t[2])) - splat(d1);
         let reach2 = px * px + py * py;
         let cos3 = (reach2 - splat(a2 * a2) - splat(a3 * a3)) * splat(0.5 / (a2 * a3));
-        let reach = reach2.sqrt();
+        // The branch-by-branch tests `excess > near_miss·scale·L` and `excess ≥ −slack·L`
+        // (L the reach), compared squared so that no square root of L is needed.
         let excess = (cos3.abs() - one) * splat(a2a3);
-        let out_of_reach = excess.simd_gt(splat(near_miss * scale) * reach);
-        let on_boundary = !out_of_reach & excess.simd_ge(-splat(slack) * reach);
+        let excess2 = excess * excess;
+        let zero = splat(0.0);
+        let out_of_reach =
+            excess.simd_gt(zero) & excess2.simd_gt(splat((near_miss * scale).powi(2)) * reach2);
+        let on_boundary =
+            !out_of_reach & (excess.simd_ge(zero) | excess2.simd_le(splat(slack * slack) * reach2));
         if on_boundary.any() {
             return false;
         }
@@ -159,7 +169,7 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         // Lanes out of reach get a harmless stand-in (they are not read back).
         let cos3 = out_of_reach.select(one, cos3);
         let sin3_abs = ((one - cos3) * (one + cos3)).sqrt();
-        let theta3_abs = atan2(sin3_abs, cos3);
+        let theta3_abs = atan2(sin3_abs, cos3, &mut check);
         let ka = splat(a2) + splat(a3) * cos3;
         let kb = splat(a3) * sin3_abs;
         let theta234 = theta234 + splat(if wrist == 0 { 0.0 } else { PI });
@@ -169,12 +179,15 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
             (-theta3_abs, py * ka + px * kb, px * ka - py * kb),
         ];
         for (elbow, (theta3, y2, x2)) in elbows.into_iter().enumerate() {
-            let theta2 = atan2(y2, x2);
+            let theta2 = atan2(y2, x2, &mut check);
             let theta4 = wrap(theta234 - theta2 - theta3);
             joints[2 * wrist + elbow] = [theta2, theta3, theta4].map(f64x2::to_array);
         }
     }
 
+    if !(check * splat(0.0)).simd_eq(splat(0.0)).all() {
+        return false;
+    }
     let mut writer = out.kept_writer();
     for (lane, shoulder) in SHOULDERS.into_iter().enumerate() {
         for (wrist, wrist_sign) in [Sign::Negative, Sign::Positive].into_iter().enumerate() {
