@@ -11,7 +11,7 @@
 //!   axes, pure translations) precomputed per joint — no allocation. Chains whose joints
 //!   turn about coordinate axes behind quarter-turn origins (every DH table, every UR URDF)
 //!   carry those turns to the tip and run the rest as one straight line of two-lane
-//!   arithmetic (about 47 ns for a UR5 here);
+//!   arithmetic (under 50 ns for a UR5 here);
 //! - [`Chain::fk_all`] / [`Chain::link_pose`]: every link frame the chain carries (also the
 //!   ones hanging off it by fixed joints, such as `flange` or `tool0`);
 //! - [`Chain::fk_matrix`] and friends: an independent homogeneous-matrix reference built

@@ -8,7 +8,7 @@
 //! - [`UrGeometry`]: the six DH lengths and the nine built-in models;
 //! - [`solve_dh`]: the bare closed form in DH frames (no heap, no residuals). Regular poses
 //!   (nearly all) get all eight branches at once on two-lane vectors, with every angle
-//!   computed once at the end (about 0.23 µs for a UR5 here); singular and boundary poses
+//!   computed once at the end (about 0.25 µs for a UR5 here); singular and boundary poses
 //!   go branch by branch, each special case where it arises;
 //! - [`UrSolver`]: frames, joint limits, residuals, 2π variants, seeds, batches, and arms
 //!   recognised in any [`chain::Chain`] (refined on the true chain when not exact).
