@@ -8,7 +8,8 @@
 //! Here the same equations are written for lanes: the two shoulder roots side by side in
 //! two-lane vectors (`wide`), every sine and cosine carried algebraically, and only the
 //! twenty angles of the answer (θ1, θ5, θ6 and θ2+θ3+θ4 per shoulder, |θ3| per shoulder and
-//! wrist, θ2 per branch) turned into angles, two at a time ([`dq_core::atan2_pair`]). No
+//! wrist, θ2 per branch) turned into angles, two at a time ([`dq_core::atan2_pair_regular`], checked once at the
+//! end). No
 //! angle is turned back into a sine and cosine: θ6 comes from the half-angle terms as a
 //! difference of two angles, whose sine and cosine are products of theirs. Values stay in
 //! lanes to the end (staging them in arrays of scalars would cost a store-forwarding stall
@@ -22,8 +23,9 @@ use wide::f64x2;
 use crate::closed_form::{PoseTerms, WRIST_SINGULAR};
 use crate::{Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry};
 
-/// Lanes: shoulder `+` (θ1 from the root `+√disc`), shoulder `−`.
-const SHOULDERS: [Sign; 2] = [Sign::Positive, Sign::Negative];
+/// The order of the roots, `+` then `−`: of the shoulder lanes (θ1 from `±√disc`) and of the
+/// elbows.
+const ROOTS: [Sign; 2] = [Sign::Positive, Sign::Negative];
 
 #[inline(always)]
 fn splat(v: f64) -> f64x2 {
@@ -189,11 +191,11 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         return false;
     }
     let mut writer = out.kept_writer();
-    for (lane, shoulder) in SHOULDERS.into_iter().enumerate() {
+    for (lane, shoulder) in ROOTS.into_iter().enumerate() {
         for (wrist, wrist_sign) in [Sign::Negative, Sign::Positive].into_iter().enumerate() {
             // θ5 = ±β with β ∈ [0, π]: only −π needs wrapping.
             let theta5 = wrist_sign.as_f64() * beta[lane];
-            for (elbow, elbow_sign) in SHOULDERS.into_iter().enumerate() {
+            for (elbow, elbow_sign) in ROOTS.into_iter().enumerate() {
                 let [theta2, theta3, theta4] = joints[2 * wrist + elbow];
                 let solution = IkSolution {
                     joints: [
