@@ -370,7 +370,7 @@ impl DqJointStep {
 
 impl DqJointStep {
     /// This step as plain coordinate-axis data, if it is one: a revolute joint about a
-    /// coordinate axis behind an origin that only translates, along one axis or not at all.
+    /// coordinate axis behind an origin that only translates (or is the identity).
     pub(crate) fn as_axis_step(&self) -> Option<crate::axis_steps::AxisStep> {
         let (turn, sign) = match self.axis {
             _ if self.prismatic => return None,
