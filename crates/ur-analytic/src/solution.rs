@@ -235,7 +235,7 @@ pub const MAX_SOLUTIONS: usize = 8;
 /// assert_eq!(sols.len(), 8);
 /// assert!(sols.unreachable().is_none());
 /// ```
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy)]
 pub struct IkSolutions {
     items: [IkSolution; MAX_SOLUTIONS],
     len: usize,
@@ -244,6 +244,16 @@ pub struct IkSolutions {
     /// stores instead of copied from a template).
     reason: Unreachable,
     has_reason: bool,
+}
+
+/// The kept solutions and the reason (the places beyond the length are not shown).
+impl core::fmt::Debug for IkSolutions {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("IkSolutions")
+            .field("solutions", &self.as_slice())
+            .field("unreachable", &self.unreachable())
+            .finish()
+    }
 }
 
 /// See [`IkSolutions::kept_writer`].
@@ -476,5 +486,39 @@ impl<'a> IntoIterator for &'a IkSolutions {
     type IntoIter = core::slice::Iter<'a, IkSolution>;
     fn into_iter(self) -> Self::IntoIter {
         self.iter()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{IkSolution, IkSolutions, Unreachable};
+
+    #[test]
+    fn debug_shows_the_kept_solutions_and_the_reason_only() {
+        let empty = IkSolutions::none(Unreachable::OutsideJointLimits);
+        assert_eq!(
+            format!("{empty:?}"),
+            "IkSolutions { solutions: [], unreachable: Some(OutsideJointLimits) }"
+        );
+        // A place written but not kept (as the regular solver writes every branch) stays hidden.
+        let mut list = IkSolutions::new();
+        let mut writer = list.kept_writer();
+        let solution = IkSolution {
+            joints: [0.5; 6],
+            ..super::EMPTY_SOLUTION
+        };
+        writer.push(solution, false);
+        writer.push(
+            IkSolution {
+                joints: [0.25; 6],
+                ..solution
+            },
+            true,
+        );
+        writer.finish();
+        assert_eq!(list.len(), 1);
+        assert_eq!(list.as_slice()[0].joints, [0.25; 6]);
+        assert!(!format!("{list:?}").contains("0.5"));
+        assert_eq!(list.unreachable(), None);
     }
 }
