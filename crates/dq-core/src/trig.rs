@@ -81,9 +81,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// Lanes of [`sin_cos_batch`].
 pub const SIN_COS_BATCH: usize = 8;
 
-/// `(sin(scale·q[i]), cos(scale·q[i]))` for every `i < q.len() ≤` [`SIN_COS_BATCH`], in one
-/// branch-free loop the compiler vectorises (forward kinematics knows all its joint angles
-/// up front); lanes beyond `q.len()` (and beyond the batch) hold `(0, 1)`. `scale` is ½ for
+/// `(sin(scale·q[i]), cos(scale·q[i]))` for every `i < q.len() ≤` [`SIN_COS_BATCH`], two
+/// lanes at a time and without branches (forward kinematics knows all its joint angles up
+/// front); lanes beyond `q.len()` (and beyond the batch) hold `(0, 1)`. `scale` is ½ for
 /// dual-quaternion half angles, 1 for matrices.
 ///
 /// ```
