@@ -73,10 +73,9 @@ pub(crate) fn solve_dh_with_near_miss(
     theta6_if_singular: f64,
     near_miss: f64,
 ) -> IkSolutions {
-    // The list is filled in place by a call that does not keep the reference, so the
-    // compiler can hand it the caller's own result slot (returning a list built inside would
-    // copy its 600 bytes on the way out, just after writing them).
-    let mut out = IkSolutions::EMPTY;
+    // Filled in place by one call, here where it is returned: a list built inside the solver
+    // and returned from there was copied once more on the way out (measured).
+    let mut out = IkSolutions::new();
     solve_dh_into(geometry, pose, theta6_if_singular, near_miss, &mut out);
     out
 }

@@ -329,9 +329,6 @@ impl IkSolutions {
         }
     }
 
-    /// The empty list, as a constant (copying it is cheaper than building it).
-    pub(crate) const EMPTY: Self = Self::new();
-
     /// An empty list with the reason.
     ///
     /// ```
