@@ -32,14 +32,25 @@ fn splat(v: f64) -> f64x2 {
     f64x2::splat(v)
 }
 
-/// `atan2(y, x)` lane by lane, for pairs that are finite and not both zero by construction;
-/// adds the angles to `check`, which stays finite exactly when every angle is (a degenerate
-/// pair gives NaN).
-#[inline(always)]
-fn atan2(y: f64x2, x: f64x2, check: &mut f64x2) -> f64x2 {
-    let angle = f64x2::new(atan2_pair_regular(y.to_array(), x.to_array()));
-    *check += angle;
-    angle
+/// The number of (sine, cosine) pairs turned into angles per pose: θ1, θ5/2, θ6 and θ234
+/// per shoulder lane, then |θ3|, θ2 of elbow + and θ2 of elbow − per wrist.
+const ANGLE_PAIRS: usize = 10;
+
+/// `atan2(y, x)` lane by lane for all the pairs of one pose, which are finite and not both
+/// zero by construction, written over `y`; returns the sum of all angles, which is finite
+/// exactly when every angle is (a degenerate pair gives NaN).
+///
+/// Out of line and looped on purpose: the solve is long straight-line code, and inlining
+/// ten copies of the arctangent (some 3 KiB of instructions) makes it bound by instruction
+/// fetch on cores whose decoded-instruction cache it overflows (measured).
+#[inline(never)]
+fn atan2_pairs_over_y(y: &mut [f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> f64x2 {
+    let mut check = splat(0.0);
+    for (y, x) in y.iter_mut().zip(x) {
+        *y = f64x2::new(atan2_pair_regular(y.to_array(), x.to_array()));
+        check += *y;
+    }
+    check
 }
 
 /// [`dq_core::wrap_angle`] lane by lane.
@@ -120,32 +131,23 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         return false;
     }
     let (sin_half, cos_half) = (sin2.sqrt(), cos2.sqrt());
-    let mut check = splat(0.0);
-    let theta1 = atan2(s1, c1, &mut check).to_array();
-    let beta = (splat(2.0) * atan2(sin_half, cos_half, &mut check)).to_array();
     // θ6 = σ − δ and θ234 = σ + δ, from the products of their sines and cosines (scaled by
     // cos(θ5/2)·sin(θ5/2), which atan2 does not see); the wrist flip adds π to both.
     let (sin6, cos6) = (ez * ey + ew * ex, ew * ey - ez * ex);
-    let theta6 = atan2(sin6, cos6, &mut check);
-    let theta234 = atan2(ez * ey - ew * ex, ew * ey + ez * ex, &mut check);
-    // atan2 gives [−π, π]: the wrapped angle is π at −π; turned by π, it is in [0, 2π].
-    let pi = splat(PI);
-    let theta6 = [
-        theta6.simd_eq(-pi).select(pi, theta6).to_array(),
-        wrap(theta6 + pi).to_array(),
-    ];
+    let (sin234, cos234) = (ez * ey - ew * ex, ew * ey + ez * ex);
     let unscale = one / (cos_half * sin_half);
     let (s6, c6) = (sin6 * unscale, cos6 * unscale);
 
     // The planar elbow per wrist sign (θ6 + π turns the joint-5 axis z4 = −s6·x6 − c6·y6
-    // around): its target (px, py) in frame 1, then cos θ3.
+    // around): its target (px, py) in frame 1, then cos θ3; for each elbow the (sine,
+    // cosine) of θ2, scaled by the reach².
     let t = [0, 1, 2].map(|j| s6 * splat(n[j]) + c6 * splat(o[j]));
     let along = c1 * t[0] + s1 * t[1];
     let (d5v, a2a3) = (splat(d5), (a2 * a3).abs());
     let mut reachable = [[false; 2]; 2];
     let mut closest_cos3 = f64::INFINITY;
-    // Per wrist and elbow (index 2·wrist + elbow): θ2, θ3, θ4 for both shoulder lanes.
-    let mut joints = [[[0.0; 2]; 3]; 4];
+    let mut y = [s1, sin_half, sin6, sin234, one, one, one, one, one, one];
+    let mut x = [c1, cos_half, cos6, cos234, one, one, one, one, one, one];
     for (wrist, wrist_sign) in [1.0, -1.0].into_iter().enumerate() {
         let sign = splat(wrist_sign);
         let px = k + d5v * (sign * along);
@@ -171,25 +173,38 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         // Lanes out of reach get a harmless stand-in (they are not read back).
         let cos3 = out_of_reach.select(one, cos3);
         let sin3_abs = ((one - cos3) * (one + cos3)).sqrt();
-        let theta3_abs = atan2(sin3_abs, cos3, &mut check);
         let ka = splat(a2) + splat(a3) * cos3;
         let kb = splat(a3) * sin3_abs;
-        let theta234 = theta234 + splat(if wrist == 0 { 0.0 } else { PI });
         // Elbow +: sin θ3 = +|sin θ3|; elbow −: the products with it change sign.
-        let elbows = [
-            (theta3_abs, py * ka - px * kb, px * ka + py * kb),
-            (-theta3_abs, py * ka + px * kb, px * ka - py * kb),
-        ];
-        for (elbow, (theta3, y2, x2)) in elbows.into_iter().enumerate() {
-            let theta2 = atan2(y2, x2, &mut check);
-            let theta4 = wrap(theta234 - theta2 - theta3);
-            joints[2 * wrist + elbow] = [theta2, theta3, theta4].map(f64x2::to_array);
-        }
+        let at = 4 + 3 * wrist;
+        (y[at], x[at]) = (sin3_abs, cos3);
+        (y[at + 1], x[at + 1]) = (py * ka - px * kb, px * ka + py * kb);
+        (y[at + 2], x[at + 2]) = (py * ka + px * kb, px * ka - py * kb);
     }
 
+    let check = atan2_pairs_over_y(&mut y, &x);
+    let angles = y;
     if !(check * splat(0.0)).simd_eq(splat(0.0)).all() {
         return false;
     }
+    let theta1 = angles[0].to_array();
+    let beta = (splat(2.0) * angles[1]).to_array();
+    // atan2 gives [−π, π]: the wrapped angle is π at −π; turned by π, it is in [0, 2π].
+    let pi = splat(PI);
+    let theta6 = [
+        angles[2].simd_eq(-pi).select(pi, angles[2]).to_array(),
+        wrap(angles[2] + pi).to_array(),
+    ];
+    // Per wrist and elbow (index 2·wrist + elbow): θ2, θ3, θ4 for both shoulder lanes.
+    let joints: [[[f64; 2]; 3]; 4] = core::array::from_fn(|index| {
+        let (wrist, elbow) = (index / 2, index % 2);
+        let at = 4 + 3 * wrist;
+        let theta3 = if elbow == 0 { angles[at] } else { -angles[at] };
+        let theta2 = angles[at + 1 + elbow];
+        let theta234 = angles[3] + splat(if wrist == 0 { 0.0 } else { PI });
+        [theta2, theta3, wrap(theta234 - theta2 - theta3)].map(f64x2::to_array)
+    });
+
     let mut writer = out.kept_writer();
     for (lane, shoulder) in ROOTS.into_iter().enumerate() {
         for (wrist, wrist_sign) in [Sign::Negative, Sign::Positive].into_iter().enumerate() {
