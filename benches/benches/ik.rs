@@ -1,12 +1,13 @@
-//! Closed-form UR5 inverse kinematics: all branches of one pose (bare closed form, and with
-//! every answer checked by forward kinematics), the nearest-to-seed query, and a 10 000-pose
+//! Closed-form UR5 inverse kinematics: all branches of one pose (bare closed form returned
+//! by value, the same into a list the caller keeps, and with every answer checked by forward
+//! kinematics), the nearest-to-seed query, and a 10 000-pose
 //! batch over all cores. Inputs cycle over fixed-seed reachable poses.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use dqk_benches::{INPUTS, joint_vectors, ur5_poses, ur5_solver};
-use ur_analytic::{IkSolutions, UrGeometry, solve_dh};
+use ur_analytic::{IkSolutions, UrGeometry, solve_dh, solve_dh_into};
 
 fn bench_ik(c: &mut Criterion) {
     let solver = ur5_solver();
@@ -19,6 +20,14 @@ fn bench_ik(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) % INPUTS;
             solve_dh(&UrGeometry::UR5, black_box(&poses[i]), 0.0)
+        })
+    });
+    let mut kept = IkSolutions::new();
+    group.bench_function("ur5_all_branches_into", |b| {
+        b.iter(|| {
+            i = (i + 1) % INPUTS;
+            solve_dh_into(&UrGeometry::UR5, black_box(&poses[i]), 0.0, &mut kept);
+            black_box(&kept);
         })
     });
     group.bench_function("ur5_all_branches_checked", |b| {

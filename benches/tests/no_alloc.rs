@@ -1,6 +1,7 @@
 //! The hot paths do not allocate: forward kinematics (tip and every link), the Jacobian,
-//! the closed-form IK (bare and checked), and collision queries with a reused scratch are
-//! run under a global allocator that counts, and the count must not move.
+//! the closed-form IK (bare and checked, returned or into a kept list), and collision
+//! queries with a reused scratch are run under a global allocator that counts, and the
+//! count must not move.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -8,7 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use collide::{CollisionModel, MeshMode, PackageMap};
 use dq_core::UnitDualQuaternion;
-use ur_analytic::{UrGeometry, UrSolver, solve_dh};
+use ur_analytic::{IkSolutions, UrGeometry, UrSolver, solve_dh, solve_dh_into};
 
 /// The system allocator, counting every allocation and reallocation.
 struct Counting;
@@ -63,6 +64,7 @@ fn hot_paths_do_not_allocate() {
     let _ = model.check(&qs[0], &mut scratch);
 
     let mut sink = 0.0;
+    let mut kept = IkSolutions::new();
     let counts = [
         (
             "fk",
@@ -85,6 +87,24 @@ fn hot_paths_do_not_allocate() {
                 poses
                     .iter()
                     .for_each(|p| sink += solve_dh(&UrGeometry::UR5, p, 0.0).len() as f64)
+            }),
+        ),
+        (
+            "solve_dh_into",
+            allocations_in(|| {
+                poses.iter().for_each(|p| {
+                    solve_dh_into(&UrGeometry::UR5, p, 0.0, &mut kept);
+                    sink += kept.len() as f64;
+                })
+            }),
+        ),
+        (
+            "UrSolver::solve_into",
+            allocations_in(|| {
+                poses.iter().for_each(|p| {
+                    solver.solve_into(p, &mut kept);
+                    sink += kept.len() as f64;
+                })
             }),
         ),
         (

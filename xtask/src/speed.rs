@@ -9,7 +9,7 @@ use dq_core::UnitDualQuaternion;
 use dqk_benches as fx;
 use indicatif::ProgressBar;
 use nalgebra::Matrix4;
-use ur_analytic::{IkSolutions, UrGeometry, solve_dh};
+use ur_analytic::{IkSolutions, UrGeometry, solve_dh, solve_dh_into};
 
 use crate::ReportError;
 use crate::timing::{Budget, Timing, measure};
@@ -41,7 +41,7 @@ impl Speed {
 }
 
 /// The number of bench IDs [`run`] measures (for the progress bar).
-pub const COUNT: usize = 25;
+pub const COUNT: usize = 26;
 
 /// Measures every bench ID [`Budget::rounds`] times and keeps, per ID, the round with the
 /// smallest median.
@@ -231,6 +231,14 @@ fn run_once(
         "ik/ur5_all_branches",
         measure(budget, n, |i| {
             solve_dh(&UrGeometry::UR5, black_box(&targets[i]), 0.0)
+        }),
+    );
+    let mut kept = IkSolutions::new();
+    record(
+        "ik/ur5_all_branches_into",
+        measure(budget, n, |i| {
+            solve_dh_into(&UrGeometry::UR5, black_box(&targets[i]), 0.0, &mut kept);
+            black_box(&kept);
         }),
     );
     record(

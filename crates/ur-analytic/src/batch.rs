@@ -27,7 +27,7 @@ impl UrSolver {
             .zip(out.par_chunks_mut(CHUNK))
             .for_each(|(p, o)| {
                 for (pose, slot) in p.iter().zip(o.iter_mut()) {
-                    *slot = self.solve(pose);
+                    self.solve_into(pose, slot);
                 }
             });
     }

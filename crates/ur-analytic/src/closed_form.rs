@@ -76,12 +76,52 @@ pub(crate) fn solve_dh_with_near_miss(
     // Filled in place by one call, here where it is returned: a list built inside the solver
     // and returned from there was copied once more on the way out (measured).
     let mut out = IkSolutions::new();
-    solve_dh_into(geometry, pose, theta6_if_singular, near_miss, &mut out);
+    solve_into_empty(geometry, pose, theta6_if_singular, near_miss, &mut out);
     out
 }
 
+/// [`solve_dh`] into a list the caller keeps, for loops that solve pose after pose into
+/// one buffer: `out` is emptied, then filled, with the same answers as [`solve_dh`] gives.
+/// Nothing is returned, so the 544-byte list is not moved on the way out.
+///
+/// ```
+/// use ur_analytic::{solve_dh, solve_dh_into, IkSolutions, UrGeometry, UrSolver};
+/// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+/// let mut out = IkSolutions::new();
+/// for q in [[0.1, -1.2, 1.3, -0.4, 0.5, 0.6], [0.0, -1.5, 1.0, 0.2, 0.0, 0.0]] {
+///     let pose = solver.fk(&q);
+///     solve_dh_into(&UrGeometry::UR5, &pose, 0.0, &mut out);
+///     let expected = solve_dh(&UrGeometry::UR5, &pose, 0.0);
+///     assert_eq!(out.len(), expected.len());
+///     // (Compared field by field: the residuals are NaN, not computed.)
+///     assert!(out.iter().zip(expected.iter()).all(|(a, b)| (a.joints, a.branch) == (b.joints, b.branch)));
+/// }
+/// ```
+#[inline]
+pub fn solve_dh_into(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta6_if_singular: f64,
+    out: &mut IkSolutions,
+) {
+    solve_dh_into_with_near_miss(geometry, pose, theta6_if_singular, NEAR_MISS, out);
+}
+
+/// [`solve_dh_with_near_miss`] into a list the caller keeps (emptied first).
+#[inline]
+pub(crate) fn solve_dh_into_with_near_miss(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta6_if_singular: f64,
+    near_miss: f64,
+    out: &mut IkSolutions,
+) {
+    *out = IkSolutions::new();
+    solve_into_empty(geometry, pose, theta6_if_singular, near_miss, out);
+}
+
 /// [`solve_dh_with_near_miss`] into the empty `out`.
-fn solve_dh_into(
+fn solve_into_empty(
     geometry: &UrGeometry,
     pose: &UnitDualQuaternion,
     theta6_if_singular: f64,

@@ -6,7 +6,8 @@
 //! candidate generation filtered by a forward-kinematics tolerance).
 //!
 //! - [`UrGeometry`]: the six DH lengths and the nine built-in models;
-//! - [`solve_dh`]: the bare closed form in DH frames (no heap, no residuals). Regular poses
+//! - [`solve_dh`]: the bare closed form in DH frames (no heap, no residuals), or
+//!   [`solve_dh_into`] into a caller's list. Regular poses
 //!   (nearly all) get all eight branches at once on two-lane vectors, with every angle
 //!   computed once at the end (about 0.25 µs for a UR5 here); singular and boundary poses
 //!   go branch by branch, each special case where it arises;
@@ -34,7 +35,7 @@ mod solution;
 mod solver;
 
 pub use angles::wrap_angle;
-pub use closed_form::{WRIST_SINGULAR, solve_dh};
+pub use closed_form::{WRIST_SINGULAR, solve_dh, solve_dh_into};
 pub use error::UrError;
 pub use geometry::UrGeometry;
 pub use recognise::RecognitionTolerance;

@@ -3,7 +3,9 @@
 use chain::{Chain, JointLimits};
 use dq_core::UnitDualQuaternion;
 
-use crate::closed_form::{solve_dh_at_theta1, solve_dh_with_near_miss};
+use crate::closed_form::{
+    solve_dh_at_theta1, solve_dh_into_with_near_miss, solve_dh_with_near_miss,
+};
 use crate::refine::newton;
 use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, wrap_angle};
 
@@ -229,7 +231,24 @@ impl UrSolver {
     /// ```
     #[must_use]
     pub fn solve(&self, pose: &UnitDualQuaternion) -> IkSolutions {
-        self.solve_with_theta6(pose, 0.0)
+        let mut out = IkSolutions::new();
+        self.solve_with_theta6(pose, 0.0, &mut out);
+        out
+    }
+
+    /// [`UrSolver::solve`] into a list the caller keeps (emptied first), for loops that
+    /// solve pose after pose into one buffer without moving the list on the way out.
+    ///
+    /// ```
+    /// use ur_analytic::{IkSolutions, UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let mut out = IkSolutions::new();
+    /// let pose = solver.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]);
+    /// solver.solve_into(&pose, &mut out);
+    /// assert_eq!(out, solver.solve(&pose));
+    /// ```
+    pub fn solve_into(&self, pose: &UnitDualQuaternion, out: &mut IkSolutions) {
+        self.solve_with_theta6(pose, 0.0, out);
     }
 
     /// Like [`UrSolver::solve`], but a wrist singularity takes θ6 from `seed` (and the
@@ -245,10 +264,18 @@ impl UrSolver {
     /// ```
     #[must_use]
     pub fn solve_seeded(&self, pose: &UnitDualQuaternion, seed: &[f64; 6]) -> IkSolutions {
-        self.solve_with_theta6(pose, seed[5])
+        let mut out = IkSolutions::new();
+        self.solve_with_theta6(pose, seed[5], &mut out);
+        out
     }
 
-    fn solve_with_theta6(&self, pose: &UnitDualQuaternion, theta6_joint: f64) -> IkSolutions {
+    /// The checked solve of `pose` into `sols`, which it empties first.
+    fn solve_with_theta6(
+        &self,
+        pose: &UnitDualQuaternion,
+        theta6_joint: f64,
+        sols: &mut IkSolutions,
+    ) {
         let pose_dh = self.to_dh_frames(pose);
         let theta6_dh = self.map.sign[5] * theta6_joint + self.map.offset[5];
         let near_miss = if self.refine_on.is_some() {
@@ -256,9 +283,9 @@ impl UrSolver {
         } else {
             NEAR_MISS_EXACT
         };
-        let mut sols = solve_dh_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss);
+        solve_dh_into_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
         if sols.is_empty() {
-            return sols;
+            return;
         }
         match &self.refine_on {
             None => {
@@ -270,7 +297,7 @@ impl UrSolver {
                     s.joints = self.map.dh_to_joints(&s.joints);
                 }
             }
-            Some(chain) => sols = self.refine_branches(chain, pose, theta6_dh, &sols),
+            Some(chain) => *sols = self.refine_branches(chain, pose, theta6_dh, sols),
         }
         let best = sols
             .iter()
@@ -286,7 +313,7 @@ impl UrSolver {
             } else {
                 Unreachable::RefinementFailed { residual: best }
             });
-            return sols;
+            return;
         }
         let limits = self.limits;
         for s in sols.as_mut_slice() {
@@ -298,7 +325,6 @@ impl UrSolver {
         if sols.is_empty() {
             sols.set_unreachable(Unreachable::OutsideJointLimits);
         }
-        sols
     }
 
     /// Refines closed-form answers on the true chain, branch by branch. Newton steps from

@@ -8,7 +8,7 @@ use common::{
     Rng, closest, conditioned_bound, generic_joints, joint_gap, min_pairwise_gap, recovery_bound,
 };
 use dq_core::{Quaternion, UnitDualQuaternion};
-use ur_analytic::{IkSolutions, Unreachable, UrGeometry, UrSolver, solve_dh};
+use ur_analytic::{IkSolutions, Unreachable, UrGeometry, UrSolver, solve_dh, solve_dh_into};
 
 /// Residual bound at singular and boundary configurations. Random poses reproduce to 1e-14
 /// (round_trip.rs); here the closed form is ill-conditioned by construction (a pose within
@@ -322,6 +322,52 @@ fn batch_equals_single_pose() {
     let poses: Vec<_> = (0..5000).map(|_| solver.fk(&rng.joints())).collect();
     let batch = solver.solve_many(&poses);
     for (pose, b) in poses.iter().zip(&batch) {
+        assert_eq!(*b, solver.solve(pose));
+    }
+}
+
+/// A list reused pose after pose holds exactly what a fresh solve gives: nothing of the
+/// previous pose's solutions or reason stays behind, whatever the order of full, empty,
+/// singular and invalid answers.
+#[test]
+fn reused_lists_equal_fresh_solves() {
+    let solver = UrSolver::new(UrGeometry::UR10E).unwrap();
+    let g = UrGeometry::UR10E;
+    let mut rng = Rng::new(11);
+    let far = UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [4.0, 0.0, 0.5]);
+    let huge = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_x(0.3), [1e308; 3]);
+    let mut poses = vec![
+        far,
+        huge * huge * huge,
+        solver.fk(&[0.0, -1.5, 1.0, 0.2, 0.0, 0.0]),
+    ];
+    poses.extend((0..200).map(|_| solver.fk(&rng.joints())));
+    // Every kind after every kind: each pose follows each of the first three once.
+    let order: Vec<_> = (0..poses.len())
+        .flat_map(|i| [i % 3, i, (i + 1) % 3, i])
+        .collect();
+    let (mut checked, mut bare) = (IkSolutions::new(), IkSolutions::new());
+    for &i in &order {
+        solver.solve_into(&poses[i], &mut checked);
+        assert_eq!(checked, solver.solve(&poses[i]), "pose {i}");
+        solve_dh_into(&g, &poses[i], 0.0, &mut bare);
+        let fresh = solve_dh(&g, &poses[i], 0.0);
+        assert_eq!(
+            (bare.len(), bare.unreachable()),
+            (fresh.len(), fresh.unreachable())
+        );
+        for (a, b) in bare.iter().zip(&fresh) {
+            assert_eq!(
+                (a.joints, a.branch, a.singularity),
+                (b.joints, b.branch, b.singularity)
+            );
+        }
+    }
+    // The batch writes over whatever its slots held.
+    let mut out = vec![solver.solve(&poses[3]); order.len()];
+    let ordered: Vec<_> = order.iter().map(|&i| poses[i]).collect();
+    solver.solve_batch(&ordered, &mut out);
+    for (pose, b) in ordered.iter().zip(&out) {
         assert_eq!(*b, solver.solve(pose));
     }
 }
