@@ -7,10 +7,10 @@
 //!
 //! - [`UrGeometry`]: the six DH lengths and the nine built-in models;
 //! - [`solve_dh`]: the bare closed form in DH frames (no heap, no residuals), or
-//!   [`solve_dh_into`] into a caller's list. Regular poses
-//!   (nearly all) get all eight branches at once on two-lane vectors, with every angle
-//!   computed once at the end (about 0.25 µs for a UR5 here); singular and boundary poses
-//!   go branch by branch, each special case where it arises;
+//!   [`solve_dh_into`] into a caller's list. Regular poses (nearly all) get all eight
+//!   branches at once on two-lane vectors, with every angle computed once at the end (about
+//!   1,800 instructions for a UR5); singular and boundary poses go branch by branch, each
+//!   special case where it arises;
 //! - [`UrSolver`]: frames, joint limits, residuals, 2π variants, seeds, batches, and arms
 //!   recognised in any [`chain::Chain`] (refined on the true chain when not exact).
 //!
