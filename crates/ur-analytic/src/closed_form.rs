@@ -85,7 +85,7 @@ pub(crate) fn solve_dh_with_near_miss(
 /// Nothing is returned, so the 544-byte list is not moved on the way out.
 ///
 /// ```
-/// use ur_analytic::{solve_dh, solve_dh_into, IkSolutions, UrGeometry, UrSolver};
+/// use ur_analytic::{solve_dh, solve_dh_into, IkSolution, IkSolutions, UrGeometry, UrSolver};
 /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
 /// let mut out = IkSolutions::new();
 /// for q in [[0.1, -1.2, 1.3, -0.4, 0.5, 0.6], [0.0, -1.5, 1.0, 0.2, 0.0, 0.0]] {
@@ -94,7 +94,8 @@ pub(crate) fn solve_dh_with_near_miss(
 ///     let expected = solve_dh(&UrGeometry::UR5, &pose, 0.0);
 ///     assert_eq!(out.len(), expected.len());
 ///     // (Compared field by field: the residuals are NaN, not computed.)
-///     assert!(out.iter().zip(expected.iter()).all(|(a, b)| (a.joints, a.branch) == (b.joints, b.branch)));
+///     let same = |(a, b): (&IkSolution, &IkSolution)| (a.joints, a.branch) == (b.joints, b.branch);
+///     assert!(out.iter().zip(expected.iter()).all(same));
 /// }
 /// ```
 #[inline]

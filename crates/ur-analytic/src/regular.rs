@@ -33,8 +33,14 @@ fn splat(v: f64) -> f64x2 {
 }
 
 /// The number of (sine, cosine) pairs turned into angles per pose: θ1, θ5/2, θ6 and θ234
-/// per shoulder lane, then |θ3|, θ2 of elbow + and θ2 of elbow − per wrist.
+/// per shoulder lane, then per wrist the three of [`elbow_pairs`].
 const ANGLE_PAIRS: usize = 10;
+
+/// Where the pairs of wrist `wrist` (0 or 1) start: |θ3|, then θ2 of elbow +, then θ2 of
+/// elbow −.
+const fn elbow_pairs(wrist: usize) -> usize {
+    4 + 3 * wrist
+}
 
 /// `atan2(y, x)` lane by lane for all the pairs of one pose, which are finite and not both
 /// zero by construction, written over `y`; returns the sum of all angles, which is finite
@@ -176,7 +182,7 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         let ka = splat(a2) + splat(a3) * cos3;
         let kb = splat(a3) * sin3_abs;
         // Elbow +: sin θ3 = +|sin θ3|; elbow −: the products with it change sign.
-        let at = 4 + 3 * wrist;
+        let at = elbow_pairs(wrist);
         (y[at], x[at]) = (sin3_abs, cos3);
         (y[at + 1], x[at + 1]) = (py * ka - px * kb, px * ka + py * kb);
         (y[at + 2], x[at + 2]) = (py * ka + px * kb, px * ka - py * kb);
@@ -198,7 +204,7 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     // Per wrist and elbow (index 2·wrist + elbow): θ2, θ3, θ4 for both shoulder lanes.
     let joints: [[[f64; 2]; 3]; 4] = core::array::from_fn(|index| {
         let (wrist, elbow) = (index / 2, index % 2);
-        let at = 4 + 3 * wrist;
+        let at = elbow_pairs(wrist);
         let theta3 = if elbow == 0 { angles[at] } else { -angles[at] };
         let theta2 = angles[at + 1 + elbow];
         let theta234 = angles[3] + splat(if wrist == 0 { 0.0 } else { PI });
