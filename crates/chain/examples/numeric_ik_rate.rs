@@ -6,7 +6,7 @@
 //! solver calls converged is re-checked with a fresh FK. Run in release:
 //!
 //! ```text
-//! cargo run --release -p chain --example numeric_ik_rate [COUNT [MAX_ITERATIONS [MAX_RESTARTS [DAMPING]]]]
+//! cargo run --release -p dqk-chain --example numeric_ik_rate [COUNT [MAX_ITERATIONS [MAX_RESTARTS [DAMPING]]]]
 //! ```
 
 use std::f64::consts::{FRAC_PI_2, PI};

@@ -1,6 +1,6 @@
 //! The UR3 at its "home" pose, as in the thesis (§4.5, Table 4.2), with dual quaternions.
 //!
-//! Run with `cargo run --release -p dq-core --example thesis_ur3_home`.
+//! Run with `cargo run --release -p dqk-core --example thesis_ur3_home`.
 //!
 //! Forward kinematics in standard Denavit–Hartenberg form: joint i contributes
 //! `Rz(θᵢ) · Tz(dᵢ) · Tx(aᵢ) · Rx(αᵢ)`, and the pose of the flange frame `tool0` in the
