@@ -1,7 +1,7 @@
 //! # dqk — the command-line tool
 //!
 //! `dqk fk`, `ik`, `check`, `info` and `path` over the built-in UR models (their URDFs are
-//! embedded) or any URDF file, one-shot or as JSON Lines streams; see DESIGN.md §6 for the
+//! embedded) or any URDF file, one-shot or as JSON Lines streams; see docs/ARCHITECTURE.md §6 for the
 //! contract and `crates/dqk/README.md` for the CLI reference. The binary's `main` only calls
 //! [`run`]; everything else lives here so it can be tested:
 //!

@@ -3,7 +3,7 @@
 mod common;
 use common::*;
 
-/// The published DH tables of DESIGN.md §4, `[d1, a2, a3, d4, d5, d6]`, in BUILT_IN order.
+/// The published DH tables of docs/ARCHITECTURE.md §4, `[d1, a2, a3, d4, d5, d6]`, in BUILT_IN order.
 const DH: [[f64; 6]; 9] = [
     [0.1519, -0.24365, -0.21325, 0.11235, 0.08535, 0.0819],
     [0.15185, -0.24355, -0.2132, 0.13105, 0.08535, 0.0921],
@@ -38,7 +38,7 @@ fn every_built_in_is_an_exact_ur_arm_with_its_published_geometry() {
         assert_eq!(joints.len(), 6);
         assert_eq!(joints[0]["name"], "shoulder_pan_joint");
         assert_eq!(joints[5]["name"], "wrist_3_joint");
-        // Limits: ±2π, the elbow ±π; UR3/UR3e wrist 3 is continuous (DESIGN.md §3).
+        // Limits: ±2π, the elbow ±π; UR3/UR3e wrist 3 is continuous (docs/ARCHITECTURE.md §3).
         let elbow = numbers(&joints[2]["limits"]);
         assert!(max_diff(&elbow, &[-std::f64::consts::PI, std::f64::consts::PI]) < 1e-12);
         if ["ur3", "ur3e"].contains(name) {

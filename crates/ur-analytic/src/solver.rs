@@ -112,7 +112,7 @@ pub struct UrSolver {
     refine_on: Option<Chain>,
 }
 
-/// The official limits of a UR arm: ±2π on every joint (DESIGN.md §3; the elbow of the ROS
+/// The official limits of a UR arm: ±2π on every joint (docs/ARCHITECTURE.md §3; the elbow of the ROS
 /// description is ±π, which the URDFs of `robots/` carry themselves).
 const UR_LIMITS: [JointLimits; 6] = [JointLimits {
     lower: -core::f64::consts::TAU,
@@ -201,7 +201,7 @@ impl UrSolver {
     ///
     /// ```
     /// use ur_analytic::{UrGeometry, UrSolver};
-    /// // DESIGN.md §4: the UR5 known pose.
+    /// // docs/ARCHITECTURE.md §4: the UR5 known pose.
     /// let p = UrSolver::new(UrGeometry::UR5).unwrap().fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]);
     /// let t = p.translation();
     /// assert!((t[0] + 0.588803324).abs() < 1e-9 && (t[2] - 0.367353614).abs() < 1e-9);

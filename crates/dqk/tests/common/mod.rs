@@ -77,7 +77,7 @@ pub const BUILT_IN: [&str; 9] = [
     "ur3", "ur3e", "ur5", "ur5e", "ur10", "ur10e", "ur16e", "ur20", "ur30",
 ];
 
-/// DESIGN.md §4: the UR5 known value, `base` → `tool0`.
+/// docs/ARCHITECTURE.md §4: the UR5 known value, `base` → `tool0`.
 pub const UR5_JOINTS: [f64; 6] = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
 pub const UR5_T: [f64; 3] = [-0.588803324, -0.241363103, 0.367353614];
 pub const UR5_Q: [f64; 4] = [0.755338858, 0.613576534, -0.229529671, -0.017411952];
