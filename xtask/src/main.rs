@@ -1,6 +1,7 @@
 //! Project automation. `cargo xtask report [--quick] [--seed N] [--out DIR]` measures dual
 //! quaternions against matrices (footprint, speed, drift, FK agreement, IK) and writes
 //! `target/report/report.md`, `target/report/index.html` and the SVG plots they embed.
+//! `cargo xtask robots [--check]` writes (or checks) the URDFs of `robots/`.
 
 mod collision;
 mod doc;
@@ -10,6 +11,7 @@ mod ik_stats;
 mod machine;
 mod plots;
 mod report;
+mod robots;
 mod speed;
 mod timing;
 
@@ -47,14 +49,42 @@ pub enum ReportError {
 }
 
 const USAGE: &str = "usage: cargo xtask report [--quick] [--seed N] [--out DIR]\n\
-  --quick     smaller samples and shorter timing (under a minute)\n\
+  --quick     smaller samples and shorter timing (a few minutes)\n\
   --seed N    seed of the random inputs (default 1)\n\
-  --out DIR   output folder (default target/report)";
+  --out DIR   output folder (default target/report)\n\
+       cargo xtask robots [--check]\n\
+  (no flag)   write the URDFs of robots/ from the typed UR table\n\
+  --check     write nothing; fail when a file is not what the generator writes";
 
-fn parse(args: &[String], root: &Path) -> Result<report::Options, String> {
+/// What to do.
+#[derive(Debug)]
+enum Task {
+    /// `cargo xtask report`.
+    Report(report::Options),
+    /// `cargo xtask robots`: write the URDFs of `robots/`, or only compare them (`check`).
+    Robots {
+        /// The folder of the URDFs.
+        dir: PathBuf,
+        /// Compare, write nothing.
+        check: bool,
+    },
+}
+
+fn parse(args: &[String], root: &Path) -> Result<Task, String> {
     let mut it = args.iter();
     match it.next().map(String::as_str) {
         Some("report") => {}
+        Some("robots") => {
+            let mut check = false;
+            for arg in it {
+                match arg.as_str() {
+                    "--check" => check = true,
+                    other => return Err(format!("unknown argument `{other}`")),
+                }
+            }
+            let dir = root.join("robots");
+            return Ok(Task::Robots { dir, check });
+        }
         Some(other) => return Err(format!("unknown task `{other}`")),
         None => return Err("no task given".into()),
     }
@@ -78,7 +108,7 @@ fn parse(args: &[String], root: &Path) -> Result<report::Options, String> {
             other => return Err(format!("unknown argument `{other}`")),
         }
     }
-    Ok(options)
+    Ok(Task::Report(options))
 }
 
 /// Timings of an unoptimised build mean nothing, and `cargo xtask` (an alias of `cargo run`)
@@ -119,14 +149,24 @@ fn main() -> ExitCode {
         .parent()
         .unwrap_or(Path::new("."))
         .to_path_buf();
-    let options = match parse(&args, &root) {
+    let task = match parse(&args, &root) {
         Ok(o) => o,
         Err(message) => {
             eprintln!("error: {message}\n{USAGE}");
             return ExitCode::from(2);
         }
     };
-    match report::run(&options) {
+    let result = match task {
+        Task::Report(options) => report::run(&options).map_err(|e| e.to_string()),
+        Task::Robots { dir, check } => {
+            let done = robots::run(&dir, check).map_err(|e| e.to_string());
+            if check && done.is_ok() {
+                println!("robots/ is current");
+            }
+            done
+        }
+    };
+    match result {
         Ok(files) => {
             for f in files {
                 println!("wrote {}", f.display());
@@ -148,11 +188,25 @@ mod tests {
     fn arguments_parse_or_explain() {
         let root = Path::new("/r");
         let args = |s: &str| s.split_whitespace().map(String::from).collect::<Vec<_>>();
-        let o = parse(&args("report --quick --seed 5 --out /tmp/x"), root).unwrap();
+        let report = |s: &str| match parse(&args(s), root) {
+            Ok(Task::Report(o)) => o,
+            _ => panic!("`{s}` is a report"),
+        };
+        let o = report("report --quick --seed 5 --out /tmp/x");
         assert!(o.quick && o.seed == 5 && o.out == Path::new("/tmp/x"));
-        assert_eq!(
-            parse(&args("report"), root).unwrap().out,
-            Path::new("/r/target/report")
+        assert_eq!(report("report").out, Path::new("/r/target/report"));
+        assert!(matches!(
+            parse(&args("robots --check"), root),
+            Ok(Task::Robots { check: true, ref dir }) if dir == Path::new("/r/robots")
+        ));
+        assert!(matches!(
+            parse(&args("robots"), root),
+            Ok(Task::Robots { check: false, .. })
+        ));
+        assert!(
+            parse(&args("robots --quick"), root)
+                .unwrap_err()
+                .contains("--quick")
         );
         assert!(
             parse(&args("report --seed -1"), root)
