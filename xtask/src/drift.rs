@@ -424,11 +424,20 @@ mod tests {
 
     #[test]
     fn renormalising_restores_the_constraints() {
-        for s in run(&screws(3, 4), 1000) {
-            let last = s.points.last().unwrap();
-            if s.renormalized {
-                assert!(last.constraint < 1e-15, "{s:?}");
-            }
+        let all = run(&screws(3, 4), 1000);
+        let (renormalised, raw): (Vec<_>, Vec<_>) = all.iter().partition(|s| s.renormalized);
+        // Every representation is run both ways.
+        assert_eq!(renormalised.len(), 4, "{all:?}");
+        assert_eq!(raw.len(), 4, "{all:?}");
+        for s in renormalised {
+            assert!(s.points.last().unwrap().constraint < 1e-15, "{s:?}");
         }
+        // Without renormalising, a thousand products leave some representation off its
+        // constraints by more than the renormalised ones are: the check above is not vacuous.
+        let worst_raw = raw
+            .iter()
+            .map(|s| s.points.last().unwrap().constraint)
+            .fold(0.0, f64::max);
+        assert!(worst_raw > 1e-15, "{raw:?}");
     }
 }

@@ -79,9 +79,21 @@ pub fn measure<T>(budget: &Budget, inputs: usize, mut op: impl FnMut(usize) -> T
     while warm.elapsed() < budget.warm_up {
         run(calls);
     }
-    let mut per_call: Vec<f64> = (0..budget.batches.max(1))
+    let per_call: Vec<f64> = (0..budget.batches.max(1))
         .map(|_| run(calls).as_secs_f64() * 1e9 / calls as f64)
         .collect();
+    summarise(per_call)
+}
+
+/// The median of per-call times and their interquartile range relative to it. An empty
+/// list (no batch was timed) summarises as zero.
+fn summarise(mut per_call: Vec<f64>) -> Timing {
+    if per_call.is_empty() {
+        return Timing {
+            ns: 0.0,
+            spread: 0.0,
+        };
+    }
     per_call.sort_by(f64::total_cmp);
     let at = |f: f64| per_call[((per_call.len() - 1) as f64 * f).round() as usize];
     let median = at(0.5);
@@ -95,28 +107,23 @@ pub fn measure<T>(budget: &Budget, inputs: usize, mut op: impl FnMut(usize) -> T
     }
 }
 
+// No test times anything here: a wall-clock assertion depends on the machine's load. The
+// statistics are tested on given numbers; the loop itself is exercised by the report.
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn a_slower_operation_measures_slower() {
-        let budget = Budget {
-            batch: Duration::from_millis(1),
-            batches: 5,
-            warm_up: Duration::from_millis(1),
-            rounds: 1,
-        };
-        let data: Vec<f64> = (0..64).map(f64::from).collect();
-        let fast = measure(&budget, data.len(), |i| data[i] * 2.0);
-        let slow = measure(&budget, data.len(), |i| {
-            (0..200).fold(data[i], |acc, k| {
-                black_box(acc.mul_add(1.0000001, f64::from(k)))
-            })
-        });
-        assert!(
-            fast.ns > 0.0 && slow.ns > 10.0 * fast.ns,
-            "{fast:?} {slow:?}"
-        );
+    fn median_and_spread_of_given_batches() {
+        // Unsorted on purpose; quartiles at indices 1 and 3 of the sorted five.
+        let t = summarise(vec![14.0, 10.0, 12.0, 11.0, 20.0]);
+        assert_eq!(t.ns, 12.0);
+        assert_eq!(t.spread, (14.0 - 11.0) / 12.0);
+        let one = summarise(vec![3.0]);
+        assert_eq!((one.ns, one.spread), (3.0, 0.0));
+        let none = summarise(Vec::new());
+        assert_eq!((none.ns, none.spread), (0.0, 0.0));
+        let zero = summarise(vec![0.0, 0.0, 0.0]);
+        assert_eq!((zero.ns, zero.spread), (0.0, 0.0));
     }
 }
