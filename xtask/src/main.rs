@@ -8,6 +8,7 @@ mod doc;
 mod drift;
 mod fk_agreement;
 mod ik_stats;
+mod instructions;
 mod machine;
 mod plots;
 mod report;
@@ -61,6 +62,13 @@ const USAGE: &str = "usage: cargo xtask report [--quick] [--seed N] [--out DIR]\
 enum Task {
     /// `cargo xtask report`.
     Report(report::Options),
+    /// The report's internal child run under callgrind (see `instructions`).
+    Instructions {
+        /// The `robots/` folder.
+        robots: PathBuf,
+        /// Calls of the shorter run per kernel.
+        calls: u64,
+    },
     /// `cargo xtask robots`: write the URDFs of `robots/`, or only compare them (`check`).
     Robots {
         /// The folder of the URDFs.
@@ -84,6 +92,14 @@ fn parse(args: &[String], root: &Path) -> Result<Task, String> {
             }
             let dir = root.join("robots");
             return Ok(Task::Robots { dir, check });
+        }
+        Some(instructions::TASK) => {
+            let calls = match (it.next().map(String::as_str), it.next()) {
+                (Some("--calls"), Some(n)) => n.parse().map_err(|_| format!("--calls: `{n}`"))?,
+                _ => instructions::CALLS,
+            };
+            let robots = root.join("robots");
+            return Ok(Task::Instructions { robots, calls });
         }
         Some(other) => return Err(format!("unknown task `{other}`")),
         None => return Err("no task given".into()),
@@ -158,6 +174,9 @@ fn main() -> ExitCode {
     };
     let result = match task {
         Task::Report(options) => report::run(&options).map_err(|e| e.to_string()),
+        Task::Instructions { robots, calls } => instructions::child(&robots, calls)
+            .map(|()| Vec::new())
+            .map_err(|e| e.to_string()),
         Task::Robots { dir, check } => {
             let done = robots::run(&dir, check).map_err(|e| e.to_string());
             if check && done.is_ok() {

@@ -13,6 +13,69 @@ use ur_analytic::{IkSolutions, UrGeometry, solve_dh, solve_dh_into};
 use crate::ReportError;
 use crate::timing::{Budget, Timing, measure};
 
+/// How [`run`] measures each bench ID.
+pub enum Meter<'a> {
+    /// Wall-clock time with the report's loop.
+    Time(&'a Budget),
+    /// For callgrind (see `crate::instructions`): each kernel runs `calls` and then
+    /// `2 · calls` times inside [`counted_calls`], untimed; `pairs` counts the kernels run so.
+    Count {
+        /// Calls of the shorter run.
+        calls: u64,
+        /// Kernels run so far.
+        pairs: std::cell::Cell<usize>,
+    },
+}
+
+impl Meter<'_> {
+    /// Measures `op(i)`, `i` cycling over `0..inputs`.
+    fn measure<T>(&self, inputs: usize, mut op: impl FnMut(usize) -> T) -> Timing {
+        match self {
+            Meter::Time(budget) => measure(budget, inputs, op),
+            Meter::Count { calls, pairs } => {
+                let mut op = |i: usize| {
+                    black_box(op(black_box(i)));
+                };
+                counted_calls(*calls, inputs, &mut op);
+                counted_calls(2 * calls, inputs, &mut op);
+                pairs.set(pairs.get() + 1);
+                Timing {
+                    ns: f64::NAN,
+                    spread: f64::NAN,
+                }
+            }
+        }
+    }
+
+    /// Measures a kernel that runs on all cores: timed as [`Meter::measure`]; not counted,
+    /// since callgrind collects only on the thread that enters [`counted_calls`].
+    fn measure_all_cores<T>(&self, op: impl FnMut(usize) -> T) -> Timing {
+        match self {
+            Meter::Time(budget) => measure(budget, 1, op),
+            Meter::Count { .. } => Timing {
+                ns: f64::NAN,
+                spread: f64::NAN,
+            },
+        }
+    }
+}
+
+/// The function whose inside callgrind counts (`--toggle-collect`, `--dump-after`): `calls`
+/// calls of `op`, `i` cycling over `0..inputs` from 0. Not inlined, not generic, so it has
+/// one symbol for callgrind to find.
+#[inline(never)]
+pub fn counted_calls(calls: u64, inputs: usize, op: &mut dyn FnMut(usize)) {
+    let inputs = inputs.max(1);
+    let mut i = 0usize;
+    for _ in 0..calls {
+        op(i);
+        i += 1;
+        if i == inputs {
+            i = 0;
+        }
+    }
+}
+
 /// Size of the batch of `ik/batch_10k_ur5`.
 pub const BATCH_POSES: usize = 10_000;
 
@@ -49,9 +112,10 @@ pub fn run(
     robots: &std::path::Path,
     progress: &ProgressBar,
 ) -> Result<Speed, ReportError> {
-    let mut best = run_once(budget, robots, progress)?;
+    let meter = Meter::Time(budget);
+    let mut best = run_once(&meter, robots, progress, |_, _| {})?;
     for _ in 1..budget.rounds {
-        let again = run_once(budget, robots, progress)?;
+        let again = run_once(&meter, robots, progress, |_, _| {})?;
         for (b, a) in best.rows.iter_mut().zip(again.rows) {
             if a.timing.ns < b.timing.ns {
                 *b = a;
@@ -61,16 +125,18 @@ pub fn run(
     Ok(best)
 }
 
-/// Measures every bench ID once.
-fn run_once(
-    budget: &Budget,
+/// Measures every bench ID once with `meter`; `done(id, meter)` follows each ID.
+pub fn run_once(
+    meter: &Meter,
     robots: &std::path::Path,
     progress: &ProgressBar,
+    mut done: impl FnMut(&'static str, &Meter),
 ) -> Result<Speed, ReportError> {
     let mut rows = Vec::with_capacity(COUNT);
     let mut record = |id: &'static str, timing: Timing| {
         progress.set_message(id);
         progress.inc(1);
+        done(id, meter);
         rows.push(SpeedRow { id, timing });
     };
     let n = fx::INPUTS;
@@ -79,9 +145,7 @@ fn run_once(
     let (a, b) = (fx::transforms(n, 21), fx::transforms(n, 22));
     record(
         "compose/dq",
-        measure(budget, n, |i| {
-            fx::compose_dq(black_box(&a[i]), black_box(&b[i]))
-        }),
+        meter.measure(n, |i| fx::compose_dq(black_box(&a[i]), black_box(&b[i]))),
     );
     let (am, bm): (Vec<_>, Vec<_>) = (
         a.iter().map(fx::to_matrix4).collect(),
@@ -89,7 +153,7 @@ fn run_once(
     );
     record(
         "compose/matrix4",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::compose_matrix4(black_box(&am[i]), black_box(&bm[i]))
         }),
     );
@@ -99,7 +163,7 @@ fn run_once(
     );
     record(
         "compose/isometry3x4",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::compose_isometry3x4(black_box(&a34[i]), black_box(&b34[i]))
         }),
     );
@@ -109,7 +173,7 @@ fn run_once(
     );
     record(
         "compose/quat_trans",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::compose_quat_trans(black_box(&aqt[i]), black_box(&bqt[i]))
         }),
     );
@@ -119,7 +183,7 @@ fn run_once(
     );
     record(
         "compose/na_isometry3",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::compose_na_isometry3(black_box(&ai[i]), black_box(&bi[i]))
         }),
     );
@@ -128,35 +192,35 @@ fn run_once(
     let (ts, ps) = (fx::transforms(n, 31), fx::points(n, 32));
     record(
         "transform_point/dq",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::transform_point_dq(black_box(&ts[i]), black_box(&ps[i]))
         }),
     );
     let ms: Vec<_> = ts.iter().map(fx::to_matrix4).collect();
     record(
         "transform_point/matrix4",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::transform_point_matrix4(black_box(&ms[i]), black_box(&ps[i]))
         }),
     );
     let m34: Vec<_> = ts.iter().map(|t| t.to_matrix3x4()).collect();
     record(
         "transform_point/isometry3x4",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::transform_point_isometry3x4(black_box(&m34[i]), black_box(&ps[i]))
         }),
     );
     let qt: Vec<_> = ts.iter().map(|t| t.to_rotation_translation()).collect();
     record(
         "transform_point/quat_trans",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::transform_point_quat_trans(black_box(&qt[i]), black_box(&ps[i]))
         }),
     );
     let iso: Vec<_> = ts.iter().map(fx::to_na_isometry3).collect();
     record(
         "transform_point/na_isometry3",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::transform_point_na_isometry3(black_box(&iso[i]), black_box(&ps[i]))
         }),
     );
@@ -165,29 +229,29 @@ fn run_once(
     let drifted = fx::renormalize_inputs(n, 21);
     record(
         "renormalize/dq",
-        measure(budget, n, |i| fx::renormalize_dq(black_box(&drifted.dq[i]))),
+        meter.measure(n, |i| fx::renormalize_dq(black_box(&drifted.dq[i]))),
     );
     record(
         "renormalize/quat_trans",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::renormalize_quat_trans(black_box(&drifted.quat_trans[i]))
         }),
     );
     record(
         "renormalize/isometry3x4_gram_schmidt",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::renormalize_isometry3x4(black_box(&drifted.isometry3x4[i]))
         }),
     );
     record(
         "renormalize/matrix4_gram_schmidt",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::renormalize_matrix4(black_box(&drifted.matrix4[i]))
         }),
     );
     record(
         "renormalize/matrix4_svd",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             fx::renormalize_matrix4_svd(black_box(&drifted.matrix4[i]))
         }),
     );
@@ -195,18 +259,15 @@ fn run_once(
     // fk/* (benches/benches/fk.rs).
     let arm = fx::ur_dh_chain(&UrGeometry::UR5)?;
     let qs = fx::joint_vectors(n, 41);
-    record(
-        "fk/ur5_dq",
-        measure(budget, n, |i| arm.fk(black_box(&qs[i]))),
-    );
+    record("fk/ur5_dq", meter.measure(n, |i| arm.fk(black_box(&qs[i]))));
     record(
         "fk/ur5_matrix",
-        measure(budget, n, |i| arm.fk_matrix(black_box(&qs[i]))),
+        meter.measure(n, |i| arm.fk_matrix(black_box(&qs[i]))),
     );
     let mut poses = vec![UnitDualQuaternion::IDENTITY; arm.links().len()];
     record(
         "fk/ur5_all_links_dq",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             let done = arm.fk_all(black_box(&qs[i]), &mut poses);
             black_box(&poses);
             done
@@ -215,7 +276,7 @@ fn run_once(
     let mut matrices = vec![Matrix4::identity(); arm.links().len()];
     record(
         "fk/ur5_all_links_matrix",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             let done = arm.fk_all_matrix(black_box(&qs[i]), &mut matrices);
             black_box(&matrices);
             done
@@ -228,33 +289,31 @@ fn run_once(
     let seeds = fx::joint_vectors(n, 12);
     record(
         "ik/ur5_all_branches",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             solve_dh(&UrGeometry::UR5, black_box(&targets[i]), 0.0)
         }),
     );
     let mut kept = IkSolutions::new();
     record(
         "ik/ur5_all_branches_into",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             solve_dh_into(&UrGeometry::UR5, black_box(&targets[i]), 0.0, &mut kept);
             black_box(&kept);
         }),
     );
     record(
         "ik/ur5_all_branches_checked",
-        measure(budget, n, |i| solver.solve(black_box(&targets[i]))),
+        meter.measure(n, |i| solver.solve(black_box(&targets[i]))),
     );
     record(
         "ik/ur5_nearest_seed",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             solver.nearest(black_box(&targets[i]), &seeds[i], &[1.0; 6])
         }),
     );
     let batch = fx::ur5_poses(BATCH_POSES, 13);
     let mut out = vec![IkSolutions::new(); batch.len()];
-    let per_batch = measure(budget, 1, |_| {
-        solver.solve_batch(black_box(&batch), &mut out)
-    });
+    let per_batch = meter.measure_all_cores(|_| solver.solve_batch(black_box(&batch), &mut out));
     record(
         "ik/batch_10k_ur5",
         Timing {
@@ -271,7 +330,7 @@ fn run_once(
     let mut answer = [0.0; 6];
     record(
         "ik/numeric_ur5",
-        measure(budget, n, |i| {
+        meter.measure(n, |i| {
             ik.solve(&arm, black_box(&numeric_targets[i]), &[0.0; 6], &mut answer)
         }),
     );
@@ -281,7 +340,7 @@ fn run_once(
     let mut scratch = bench.model.scratch();
     record(
         "collide/ur5_self",
-        measure(budget, bench.configs.len(), |i| {
+        meter.measure(bench.configs.len(), |i| {
             bench
                 .model
                 .collides(black_box(&bench.configs[i]), &mut scratch)

@@ -11,6 +11,7 @@ use std::time::Instant;
 
 use crate::ReportError;
 use crate::doc::{Block, to_html, to_markdown};
+use crate::instructions;
 use crate::machine;
 use crate::speed;
 use crate::timing::Budget;
@@ -54,6 +55,9 @@ pub fn run(options: &Options) -> Result<Vec<PathBuf>, ReportError> {
     let p = bar(speed::COUNT * budget.rounds, "speed");
     let speed = speed::run(&budget, &options.robots, &p)?;
     p.finish_and_clear();
+    let p = bar(1, "instructions");
+    let counts = instructions::count(&options.out, instructions::CALLS);
+    p.finish_and_clear();
     let (d, ik) = deterministic(&sizes, options.seed, &options.robots, true)?;
     let machine = machine::describe(&options.root);
     plots(&options.out, &d, &speed)?;
@@ -72,6 +76,7 @@ pub fn run(options: &Options) -> Result<Vec<PathBuf>, ReportError> {
     blocks.extend(footprint_blocks(&d));
     blocks.extend(speed_blocks(
         &speed,
+        &counts,
         &budget,
         (&load_start, &machine.load_average),
     ));

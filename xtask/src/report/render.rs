@@ -7,6 +7,7 @@ use crate::ReportError;
 use crate::doc::Block;
 use crate::drift::{self, DriftSeries};
 use crate::ik_stats::{IkModel, IkModelStats, RESIDUAL_BINS, residual_bin_label};
+use crate::instructions::{self, Instructions};
 use crate::machine::Machine;
 use crate::plots::{self, Series};
 use crate::speed::{BATCH_POSES, Speed};
@@ -74,7 +75,33 @@ pub fn footprint_blocks(d: &Deterministic) -> Vec<Block> {
     ]
 }
 
-pub fn speed_blocks(s: &Speed, budget: &Budget, load: (&str, &str)) -> Vec<Block> {
+/// Where the instruction counts come from, or why there are none.
+fn instructions_note(counts: &Instructions) -> String {
+    match counts {
+        Instructions::NotFound => {
+            "valgrind not found, so no counts (install valgrind for machine-independent figures)."
+                .into()
+        }
+        Instructions::Failed(reason) => format!("callgrind gave no counts ({reason})."),
+        Instructions::Counted(_) => format!(
+            "the same kernels on the same inputs run under `valgrind --tool=callgrind`, once {} and once {} \
+             calls each; the difference over {} is the count per call (start-up and loop entry cancel), a mean \
+             over those inputs, less the same count of an empty kernel (the loop's indirect call). \
+             Counts are the same on any machine with this build; `ik/batch_10k_ur5` runs on all cores and is \
+             not counted (callgrind follows the calling thread only).",
+            instructions::CALLS,
+            2 * instructions::CALLS,
+            instructions::CALLS
+        ),
+    }
+}
+
+pub fn speed_blocks(
+    s: &Speed,
+    counts: &Instructions,
+    budget: &Budget,
+    load: (&str, &str),
+) -> Vec<Block> {
     let mut blocks = vec![
         Block::Heading(2, "2. Speed".into()),
         Block::Paragraph(format!(
@@ -141,9 +168,17 @@ pub fn speed_blocks(s: &Speed, budget: &Budget, load: (&str, &str)) -> Vec<Block
         "speed.svg".into(),
         "Composition and point transform, ns per operation (lower is better)".into(),
     ));
-    blocks.push(Block::Paragraph("All bench IDs:".into()));
+    blocks.push(Block::Paragraph(format!(
+        "All bench IDs, with instructions per call beside the times: {}",
+        instructions_note(counts)
+    )));
     blocks.push(Block::Table(
-        vec!["bench ID".into(), "ns/op".into(), "spread".into()],
+        vec![
+            "bench ID".into(),
+            "ns/op".into(),
+            "spread".into(),
+            "instructions/op (callgrind)".into(),
+        ],
         s.rows
             .iter()
             .map(|r| {
@@ -151,6 +186,9 @@ pub fn speed_blocks(s: &Speed, budget: &Budget, load: (&str, &str)) -> Vec<Block
                     format!("`{}`", r.id),
                     ns(r.timing.ns),
                     format!("{:.0} %", 100.0 * r.timing.spread),
+                    counts
+                        .per_call(r.id)
+                        .map_or_else(|| "—".to_owned(), |c| format!("{c:.0}")),
                 ]
             })
             .collect(),
