@@ -1,5 +1,5 @@
 //! `cargo xtask report`: runs every measurement and writes `report.md`, `index.html` and
-//! the SVG plots into the output folder: [`gather`] measures, [`verdicts`] judges,
+//! the SVG plots into the output folder: [`gather`] measures, [`mod@verdicts`] judges,
 //! [`render`] lays out.
 
 mod gather;
@@ -26,7 +26,7 @@ use verdicts::verdicts;
 /// What to run.
 #[derive(Clone, Debug)]
 pub struct Options {
-    /// Smaller sample sizes and shorter timing (under a minute).
+    /// Smaller sample sizes and shorter timing (what CI runs).
     pub quick: bool,
     /// Seed of every random input (same seed ⇒ same non-timing numbers).
     pub seed: u64,
