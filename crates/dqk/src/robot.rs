@@ -7,15 +7,15 @@ use crate::error::CliError;
 
 /// The built-in robots: name and URDF text (the files of `robots/`, embedded at build time).
 pub const BUILT_IN: [(&str, &str); 9] = [
-    ("ur3", include_str!("../../../robots/ur3.urdf")),
-    ("ur3e", include_str!("../../../robots/ur3e.urdf")),
-    ("ur5", include_str!("../../../robots/ur5.urdf")),
-    ("ur5e", include_str!("../../../robots/ur5e.urdf")),
-    ("ur10", include_str!("../../../robots/ur10.urdf")),
-    ("ur10e", include_str!("../../../robots/ur10e.urdf")),
-    ("ur16e", include_str!("../../../robots/ur16e.urdf")),
-    ("ur20", include_str!("../../../robots/ur20.urdf")),
-    ("ur30", include_str!("../../../robots/ur30.urdf")),
+    ("ur3", include_str!("../robots/ur3.urdf")),
+    ("ur3e", include_str!("../robots/ur3e.urdf")),
+    ("ur5", include_str!("../robots/ur5.urdf")),
+    ("ur5e", include_str!("../robots/ur5e.urdf")),
+    ("ur10", include_str!("../robots/ur10.urdf")),
+    ("ur10e", include_str!("../robots/ur10e.urdf")),
+    ("ur16e", include_str!("../robots/ur16e.urdf")),
+    ("ur20", include_str!("../robots/ur20.urdf")),
+    ("ur30", include_str!("../robots/ur30.urdf")),
 ];
 
 /// The built-in names separated by spaces, for messages and help.
