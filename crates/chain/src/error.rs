@@ -149,4 +149,42 @@ pub enum ChainError {
         /// The buffer length that was passed.
         found: usize,
     },
+    /// A joint asked for by name is not a joint of the chain.
+    #[error("the chain has no joint `{joint}`")]
+    UnknownJoint {
+        /// The name that was asked for.
+        joint: String,
+    },
+    /// A fixed joint was asked to be held; only moving joints can be.
+    #[error("joint `{joint}` is fixed; only moving joints can be locked")]
+    LockFixedJoint {
+        /// The fixed joint.
+        joint: String,
+    },
+    /// A joint was asked to be held twice (named twice, or locked already).
+    #[error("joint `{joint}` is locked twice")]
+    LockTwice {
+        /// The joint.
+        joint: String,
+    },
+    /// A joint was asked to be held at NaN or an infinite value.
+    #[error("joint `{joint}` cannot be locked at {value}: the value must be finite")]
+    LockNotFinite {
+        /// The joint.
+        joint: String,
+        /// The value that was given.
+        value: f64,
+    },
+    /// A joint was asked to be held outside its limits.
+    #[error("joint `{joint}` cannot be locked at {value}: outside its limits [{lower}, {upper}]")]
+    LockOutsideLimits {
+        /// The joint.
+        joint: String,
+        /// The value that was given.
+        value: f64,
+        /// The joint's lower limit.
+        lower: f64,
+        /// The joint's upper limit.
+        upper: f64,
+    },
 }

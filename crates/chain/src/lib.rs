@@ -35,6 +35,7 @@ mod dh;
 mod error;
 mod fk;
 mod jacobian;
+mod locked;
 mod model;
 mod numeric_ik;
 mod steps;
@@ -42,5 +43,6 @@ mod urdf;
 
 pub use dh::{DhConvention, DhJoint};
 pub use error::ChainError;
+pub use locked::LockedJoint;
 pub use model::{Chain, Joint, JointKind, JointLimits, Link};
 pub use numeric_ik::{NUMERIC_IK_MAX_DOF, NumericIk, NumericIkReport, SplitMix64};

@@ -286,6 +286,11 @@ pub struct Chain {
     pub(crate) matrix_steps: Vec<MatrixJointStep>,
     pub(crate) dq_tip: DqConstant,
     pub(crate) matrix_tip: MatrixConstant,
+    /// Names of the fixed joints folded into the constants (so that asking to lock one
+    /// can say it is fixed rather than unknown).
+    pub(crate) fixed_joints: Vec<String>,
+    /// The joints held at a value and folded into the constants, in chain order.
+    pub(crate) locked: Vec<crate::LockedJoint>,
 }
 
 impl Chain {
@@ -347,6 +352,8 @@ impl Chain {
             dq_tip_carried,
             dq_tip_axis_steps,
             matrix_steps,
+            fixed_joints: Vec::new(),
+            locked: Vec::new(),
         }
     }
 
@@ -466,14 +473,18 @@ impl Chain {
             tip_offset,
             tip_offset_matrix,
         ));
-        Chain::assemble(
-            self.base_link.clone(),
-            "tcp".to_owned(),
-            self.joints.clone(),
-            links,
-            tip_offset,
-            tip_offset_matrix,
-        )
+        Chain {
+            fixed_joints: self.fixed_joints.clone(),
+            locked: self.locked.clone(),
+            ..Chain::assemble(
+                self.base_link.clone(),
+                "tcp".to_owned(),
+                self.joints.clone(),
+                links,
+                tip_offset,
+                tip_offset_matrix,
+            )
+        }
     }
 }
 
@@ -483,6 +494,7 @@ pub(crate) struct Builder {
     acc_matrix: Iso,
     joints: Vec<Joint>,
     links: Vec<Link>,
+    fixed_joints: Vec<String>,
 }
 
 /// A moving joint as the builders describe it.
@@ -495,6 +507,19 @@ pub(crate) struct JointSpec {
     pub(crate) limits: Option<JointLimits>,
 }
 
+impl JointSpec {
+    /// The description of an existing joint, to rebuild a chain from it.
+    pub(crate) fn of(joint: &Joint) -> Self {
+        Self {
+            name: joint.name.clone(),
+            child_link: joint.child_link.clone(),
+            kind: joint.kind,
+            axis: joint.axis,
+            limits: joint.limits,
+        }
+    }
+}
+
 impl Builder {
     pub(crate) fn new() -> Self {
         Self {
@@ -502,7 +527,13 @@ impl Builder {
             acc_matrix: Iso::IDENTITY,
             joints: Vec::new(),
             links: Vec::new(),
+            fixed_joints: Vec::new(),
         }
+    }
+
+    /// Notes the name of a fixed joint that was folded into the constants.
+    pub(crate) fn fixed_joint(&mut self, name: &str) {
+        self.fixed_joints.push(name.to_owned());
     }
 
     /// Appends a constant transform (given twice, built independently).
@@ -535,6 +566,16 @@ impl Builder {
         at
     }
 
+    /// Records the link `name` at `offset` from the current frame.
+    pub(crate) fn link_at(&mut self, name: &str, offset: UnitDualQuaternion, matrix: Iso) {
+        self.links.push(Link::new(
+            name.to_owned(),
+            self.joints.len(),
+            self.acc * offset,
+            self.acc_matrix * matrix,
+        ));
+    }
+
     /// Adds a link off the chain at a known place.
     pub(crate) fn side_link(
         &mut self,
@@ -550,13 +591,16 @@ impl Builder {
     /// Finishes the chain at the current frame, the tip link `tip`.
     pub(crate) fn finish(mut self, base: &str, tip: &str) -> Chain {
         self.links.sort_by_key(|l| l.joints_before);
-        Chain::assemble(
-            base.to_owned(),
-            tip.to_owned(),
-            self.joints,
-            self.links,
-            self.acc,
-            self.acc_matrix,
-        )
+        Chain {
+            fixed_joints: self.fixed_joints,
+            ..Chain::assemble(
+                base.to_owned(),
+                tip.to_owned(),
+                self.joints,
+                self.links,
+                self.acc,
+                self.acc_matrix,
+            )
+        }
     }
 }

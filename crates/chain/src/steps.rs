@@ -57,6 +57,15 @@ impl Iso {
         }
     }
 
+    /// A rotation by `angle` about the unit `axis`.
+    pub(crate) fn rotation_about(axis: [f64; 3], angle: f64) -> Self {
+        let (s, c) = angle.sin_cos();
+        Self {
+            r: matrix_axis_angle(axis, c, s),
+            t: Vector3::zeros(),
+        }
+    }
+
     /// The same transform as a unit dual quaternion's data would give, converted with
     /// nalgebra's quaternion code (used only for user-supplied tool transforms).
     pub(crate) fn from_dual_quaternion(t: UnitDualQuaternion) -> Self {

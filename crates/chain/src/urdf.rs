@@ -368,7 +368,10 @@ impl Chain {
             used_joints.insert(j);
             let (o, om) = origin_of(joint)?;
             match moving_joint(joint, tree.link_name(parent))? {
-                None => b.constant(o.inverse(), om.inverse()),
+                None => {
+                    b.fixed_joint(&joint.name);
+                    b.constant(o.inverse(), om.inverse());
+                }
                 Some(mut spec) => {
                     spec.axis = spec.axis.map(|a| -a);
                     b.joint(spec, true);
@@ -396,8 +399,9 @@ impl Chain {
             used_joints.insert(j);
             let (o, om) = origin_of(joint)?;
             b.constant(o, om);
-            if let Some(spec) = moving_joint(joint, tree.link_name(child))? {
-                b.joint(spec, false);
+            match moving_joint(joint, tree.link_name(child))? {
+                Some(spec) => b.joint(spec, false),
+                None => b.fixed_joint(&joint.name),
             }
             let (n, dq, m) = b.link(tree.link_name(child));
             on_path.push((child, n, dq, m));
@@ -429,6 +433,7 @@ impl Chain {
                 } else {
                     (dq * o.inverse(), m * om.inverse())
                 };
+                b.fixed_joint(&joint.name);
                 b.side_link(tree.link_name(next), n, dq, m);
                 queue.push_back((next, n, dq, m));
             }

@@ -1,6 +1,8 @@
 //! Shared fixtures of the chain integration tests: UR geometry, URDF text, comparisons.
 #![allow(dead_code)]
 
+pub mod random_urdf;
+
 use chain::{Chain, DhConvention, DhJoint};
 use dq_core::UnitDualQuaternion;
 use nalgebra::Matrix4;
