@@ -56,7 +56,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let report = ik.solve(&ur5, target, &[0.0; 6], &mut out)?;
         slowest = slowest.max(one.elapsed().as_secs_f64());
         if report.converged {
-            let (angle, distance) = ur5.fk(&out)?.distance(*target);
+            let dq_core::PoseDistance {
+                rotation: angle,
+                translation: distance,
+            } = ur5.fk(&out)?.distance(*target);
             if angle > ik.tolerance_rotation || distance > ik.tolerance_position {
                 return Err(format!(
                     "converged answer misses the target: {angle} rad, {distance} m"

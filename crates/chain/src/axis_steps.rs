@@ -8,7 +8,8 @@
 //! straight run of multiplies, adds and lane swaps. `wide` supplies the lanes; the compiler
 //! does not find this layout by itself.
 
-use dq_core::{Quaternion, SIN_COS_BATCH, UnitDualQuaternion, sin_cos_array, sin_cos_batch};
+use dq_core::fast::{SIN_COS_BATCH, sin_cos_array, sin_cos_batch};
+use dq_core::{Quaternion, SinCos, UnitDualQuaternion};
 use wide::f64x2;
 
 use crate::steps::{Axis, DqConstant};
@@ -27,19 +28,19 @@ pub(crate) struct AxisStep {
 /// The constant after the last joint.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum AxisTip {
-    /// `Trans(v) · R(axis, c, s)` as lane data: `½ v`, and the axis with the half-angle
-    /// cosine and sine (`None` for no rotation).
+    /// `Trans(v) · R(axis, θ)` as lane data: `½ v`, and the axis with the sine and cosine
+    /// of `θ/2` (`None` for no rotation).
     Lanes {
         shift: [f64; 3],
-        turn: Option<(Axis, f64, f64)>,
+        turn: Option<(Axis, SinCos)>,
     },
     /// Any other constant, applied to the product.
     Constant(DqConstant),
 }
 
-/// A dual quaternion as four lane pairs: `(w, x)` and `(y, z)` of its real part, then of
-/// its dual part. A joint rotation or an axis translation is then a few pair multiplies and
-/// adds, with one swap inside a pair where the axis pairs components across the halves.
+/// A dual quaternion as four two-lane vectors: `(w, x)` and `(y, z)` of its real part, then
+/// of its dual part. A joint rotation or an axis translation is then a few vector multiplies
+/// and adds, with one lane swap where the axis couples components across the halves.
 #[derive(Clone, Copy)]
 struct DualLanes {
     rwx: f64x2,
@@ -55,11 +56,18 @@ fn swap(v: f64x2) -> f64x2 {
     f64x2::new([b, a])
 }
 
-/// `q · (c + s e)` for one quaternion as lane pairs `(wx, yz)`, with `c = (c, c)`,
+/// `q · (c + s e)` for one quaternion as two-lane vectors `(wx, yz)`, with `c = (c, c)`,
 /// `s = (s, s)` and `mp = (−s, s)`; `q i = (−x, w, z, −y)`, `q j = (−y, −z, w, x)`,
 /// `q k = (−z, y, −x, w)`.
 #[inline(always)]
-fn turn_pair(wx: f64x2, yz: f64x2, axis: Axis, c: f64x2, s: f64x2, mp: f64x2) -> (f64x2, f64x2) {
+fn turn_quaternion_lanes(
+    wx: f64x2,
+    yz: f64x2,
+    axis: Axis,
+    c: f64x2,
+    s: f64x2,
+    mp: f64x2,
+) -> (f64x2, f64x2) {
     match axis {
         Axis::X => (wx * c + swap(wx) * mp, yz * c - swap(yz) * mp),
         Axis::Y => (wx * c - yz * s, yz * c + wx * s),
@@ -91,12 +99,14 @@ impl DualLanes {
         )
     }
 
-    /// `self · (c + s e)` for the unit quaternion `e` of `axis`.
+    /// `self · (c + s e)` for the unit quaternion `e` of `axis`, with `half` the sine `s`
+    /// and cosine `c` of the half angle.
     #[inline(always)]
-    fn turn(self, axis: Axis, c: f64, s: f64) -> Self {
+    fn turn(self, axis: Axis, half: SinCos) -> Self {
+        let SinCos { sin: s, cos: c } = half;
         let (cv, sv, mp) = (f64x2::splat(c), f64x2::splat(s), f64x2::new([-s, s]));
-        let (rwx, ryz) = turn_pair(self.rwx, self.ryz, axis, cv, sv, mp);
-        let (dwx, dyz) = turn_pair(self.dwx, self.dyz, axis, cv, sv, mp);
+        let (rwx, ryz) = turn_quaternion_lanes(self.rwx, self.ryz, axis, cv, sv, mp);
+        let (dwx, dyz) = turn_quaternion_lanes(self.dwx, self.dyz, axis, cv, sv, mp);
         Self { rwx, ryz, dwx, dyz }
     }
 
@@ -138,7 +148,7 @@ impl AxisTip {
                 let t = t.shift(shift);
                 match turn {
                     None => t,
-                    Some((axis, c, s)) => t.turn(axis, c, s),
+                    Some((axis, half)) => t.turn(axis, half),
                 }
                 .pose()
             }
@@ -149,13 +159,13 @@ impl AxisTip {
 
 impl AxisStep {
     /// The step applied to the identity: when it does not translate, just the rotation's
-    /// `(c, s·e)` (the products with the identity's zeros left out).
+    /// `c + s e` (the products with the identity's zeros left out).
     #[inline(always)]
-    fn first(&self, s: f64, c: f64) -> DualLanes {
+    fn first(&self, half: SinCos) -> DualLanes {
         if self.shift != [0.0; 3] {
-            return self.apply(DualLanes::identity(), s, c);
+            return self.apply(DualLanes::identity(), half);
         }
-        let (zero, s) = (f64x2::splat(0.0), self.sign * s);
+        let (zero, s, c) = (f64x2::splat(0.0), self.sign * half.sin, half.cos);
         let (rwx, ryz) = match self.turn {
             Axis::X => (f64x2::new([c, s]), zero),
             Axis::Y => (f64x2::new([c, 0.0]), f64x2::new([s, 0.0])),
@@ -169,10 +179,11 @@ impl AxisStep {
         }
     }
 
-    /// `t · step`, given the half-angle sine and cosine of the joint angle.
+    /// `t · step`, given the sine and cosine of half the joint angle.
     #[inline(always)]
-    fn apply(&self, t: DualLanes, s: f64, c: f64) -> DualLanes {
-        t.shift(self.shift).turn(self.turn, c, self.sign * s)
+    fn apply(&self, t: DualLanes, half: SinCos) -> DualLanes {
+        t.shift(self.shift)
+            .turn(self.turn, half.with_sin_scaled(self.sign))
     }
 }
 
@@ -181,9 +192,9 @@ macro_rules! fixed_product {
     ($name:ident, $n:literal, [$($k:literal)*]) => {
         #[inline(always)]
         fn $name(steps: &[AxisStep; $n], q: &[f64; $n], tip: &AxisTip) -> UnitDualQuaternion {
-            let (s, c) = sin_cos_array(q, 0.5);
-            let t = steps[0].first(s[0], c[0]);
-            $(let t = steps[$k].apply(t, s[$k], c[$k]);)*
+            let half = sin_cos_array(q, 0.5);
+            let t = steps[0].first(half.at(0));
+            $(let t = steps[$k].apply(t, half.at($k));)*
             tip.apply(t)
         }
     };
@@ -210,9 +221,9 @@ pub(crate) fn axis_product(steps: &[AxisStep], q: &[f64], tip: &AxisTip) -> Unit
 fn any_product(steps: &[AxisStep], q: &[f64], tip: &AxisTip) -> UnitDualQuaternion {
     let mut t = DualLanes::identity();
     for (steps, q) in steps.chunks(SIN_COS_BATCH).zip(q.chunks(SIN_COS_BATCH)) {
-        let (s, c) = sin_cos_batch(q, 0.5);
+        let half = sin_cos_batch(q, 0.5);
         for (k, step) in steps.iter().enumerate() {
-            t = step.apply(t, s[k], c[k]);
+            t = step.apply(t, half.at(k));
         }
     }
     tip.apply(t)

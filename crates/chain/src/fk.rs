@@ -1,21 +1,25 @@
 //! Forward kinematics: the dual-quaternion fast path and the homogeneous-matrix reference.
 
-use dq_core::{SIN_COS_BATCH as BATCH, UnitDualQuaternion, sin_cos_batch};
+use dq_core::fast::{SIN_COS_BATCH as BATCH, sin_cos_batch};
+use dq_core::{SinCos, UnitDualQuaternion};
 use nalgebra::Matrix4;
 
 use crate::axis_steps::axis_product;
 use crate::steps::Iso;
 use crate::{Chain, ChainError};
 
-/// Calls `visit(index, step, q, sin, cos)` for each joint in order, with the sine and
+/// Calls `visit(index, step, q, sin_cos)` for each joint in order, with the sine and
 /// cosine of `scale · q` computed a batch at a time, branch-free.
 #[inline(always)]
-fn sweep<S>(steps: &[S], q: &[f64], scale: f64, mut visit: impl FnMut(usize, &S, f64, f64, f64)) {
+fn sweep<S>(steps: &[S], q: &[f64], scale: f64, mut visit: impl FnMut(usize, &S, f64, SinCos)) {
     for (batch, (steps, q)) in steps.chunks(BATCH).zip(q.chunks(BATCH)).enumerate() {
-        let (s, c) = sin_cos_batch(q, scale);
-        for (k, ((step, &qk), (&sk, &ck))) in steps.iter().zip(q).zip(s.iter().zip(&c)).enumerate()
-        {
-            visit(batch * BATCH + k, step, qk, sk, ck);
+        let SinCos { sin, cos } = sin_cos_batch(q, scale);
+        let angles = sin
+            .into_iter()
+            .zip(cos)
+            .map(|(sin, cos)| SinCos { sin, cos });
+        for (k, ((step, &qk), angle)) in steps.iter().zip(q).zip(angles).enumerate() {
+            visit(batch * BATCH + k, step, qk, angle);
         }
     }
 }
@@ -37,10 +41,10 @@ impl Chain {
     #[inline(always)]
     fn dq_prefix(&self, q: &[f64]) -> UnitDualQuaternion {
         let mut t = UnitDualQuaternion::IDENTITY;
-        sweep(&self.dq_steps, q, 0.5, |k, step, qk, s, c| {
+        sweep(&self.dq_steps, q, 0.5, |k, step, qk, angle| {
             t = match (k, self.joints.first()) {
-                (0, Some(first)) => step.motion_with(first.origin, qk, s, c),
-                _ => step.apply_with(t, qk, s, c),
+                (0, Some(first)) => step.motion_with(first.origin, qk, angle),
+                _ => step.apply_with(t, qk, angle),
             }
         });
         t
@@ -49,13 +53,13 @@ impl Chain {
     #[inline(always)]
     fn matrix_prefix(&self, q: &[f64]) -> Iso {
         let mut t = Iso::IDENTITY;
-        sweep(&self.matrix_steps, q, 1.0, |k, step, qk, s, c| {
+        sweep(&self.matrix_steps, q, 1.0, |k, step, qk, angle| {
             match (k, self.joints.first()) {
                 (0, Some(first)) => {
                     t = first.origin_matrix;
-                    step.motion_with(&mut t, qk, s, c);
+                    step.motion_with(&mut t, qk, angle);
                 }
-                _ => step.apply_with(&mut t, qk, s, c),
+                _ => step.apply_with(&mut t, qk, angle),
             }
         });
         t
@@ -81,8 +85,8 @@ impl Chain {
             return Ok(axis_product(steps, q, tip));
         }
         let mut t = UnitDualQuaternion::IDENTITY;
-        sweep(&self.dq_tip_steps, q, 0.5, |_, step, qk, s, c| {
-            t = step.apply_with(t, qk, s, c);
+        sweep(&self.dq_tip_steps, q, 0.5, |_, step, qk, angle| {
+            t = step.apply_with(t, qk, angle);
         });
         Ok(self.dq_tip_carried.apply(t))
     }
@@ -117,8 +121,8 @@ impl Chain {
             }
         };
         emit(t, 0);
-        sweep(&self.dq_steps, q, 0.5, |k, step, qk, s, c| {
-            t = step.apply_with(t, qk, s, c);
+        sweep(&self.dq_steps, q, 0.5, |k, step, qk, angle| {
+            t = step.apply_with(t, qk, angle);
             emit(t, k + 1);
         });
         Ok(())
@@ -203,8 +207,8 @@ impl Chain {
             }
         };
         emit(&t, 0);
-        sweep(&self.matrix_steps, q, 1.0, |k, step, qk, s, c| {
-            step.apply_with(&mut t, qk, s, c);
+        sweep(&self.matrix_steps, q, 1.0, |k, step, qk, angle| {
+            step.apply_with(&mut t, qk, angle);
             emit(&t, k + 1);
         });
         Ok(())

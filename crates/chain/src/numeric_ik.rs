@@ -322,8 +322,7 @@ impl NumericIk {
     /// let mut q = [0.0; 6];
     /// let report = NumericIk::default().solve(&ur5, &target, &[0.0; 6], &mut q).unwrap();
     /// assert!(report.converged);
-    /// let (angle, distance) = ur5.fk(&q).unwrap().distance(target);
-    /// assert!(angle <= 1e-10 && distance <= 1e-10);
+    /// assert!(ur5.fk(&q).unwrap().distance(target).within(1e-10, 1e-10));
     /// // A pose 5 m away is out of reach: reported, not faked.
     /// let far = dq_core::UnitDualQuaternion::from_rotation_translation(
     ///     dq_core::Quaternion::IDENTITY, [5.0, 0.0, 0.0]);

@@ -6,7 +6,7 @@
 //! reproduces it: a pure translation, a rotation about a coordinate axis by a known angle,
 //! or a general rotation.
 
-use dq_core::{Quaternion, UnitDualQuaternion, sin_cos};
+use dq_core::{Quaternion, SinCos, UnitDualQuaternion, fast::sin_cos};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 /// Components of a unit rotation (quaternion or matrix entries) at or below this magnitude
@@ -59,9 +59,9 @@ impl Iso {
 
     /// A rotation by `angle` about the unit `axis`.
     pub(crate) fn rotation_about(axis: [f64; 3], angle: f64) -> Self {
-        let (s, c) = angle.sin_cos();
+        let (sin, cos) = angle.sin_cos();
         Self {
-            r: matrix_axis_angle(axis, c, s),
+            r: matrix_axis_angle(axis, SinCos { sin, cos }),
             t: Vector3::zeros(),
         }
     }
@@ -122,10 +122,11 @@ fn matrix_rot_z(angle: f64) -> Matrix3<f64> {
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
-/// Rodrigues' formula `I + s K + (1 − c) K²` for the unit `axis`, with `c = cos θ`,
-/// `s = sin θ`.
+/// Rodrigues' formula `I + s K + (1 − c) K²` for the unit `axis`, with `s = sin θ`,
+/// `c = cos θ`.
 #[inline(always)]
-fn matrix_axis_angle(axis: [f64; 3], c: f64, s: f64) -> Matrix3<f64> {
+fn matrix_axis_angle(axis: [f64; 3], angle: SinCos) -> Matrix3<f64> {
+    let SinCos { sin: s, cos: c } = angle;
     let [x, y, z] = axis;
     let v = 1.0 - c;
     Matrix3::new(
@@ -171,13 +172,13 @@ impl AxisKind {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum DqRotation {
     Identity,
-    /// A quarter turn about a coordinate axis (`c = |s| = √½`): the product needs no
-    /// multiplies but the final scaling by √½.
+    /// A quarter turn about a coordinate axis (half-angle cosine = |sine| = √½): the
+    /// product needs no multiplies but the final scaling by √½.
     Quarter(Axis, bool),
-    /// Rotation about x with half-angle cosine and sine.
-    X(f64, f64),
-    Y(f64, f64),
-    Z(f64, f64),
+    /// Rotation about x, by the half angle's sine and cosine.
+    X(SinCos),
+    Y(SinCos),
+    Z(SinCos),
     General(Quaternion),
 }
 
@@ -260,16 +261,22 @@ fn quarter_turn(q: Quaternion, axis: Axis, negative: bool) -> Quaternion {
     Quaternion::new(H * w, H * x, H * y, H * z)
 }
 
-/// Whether the unit half-angle pair `(c, s)` is a quarter turn, within rounding.
-fn quarter(c: f64, s: f64) -> Option<bool> {
+/// Whether the unit half-angle sine and cosine are a quarter turn, within rounding
+/// (`Some(negative)`).
+fn quarter(half: SinCos) -> Option<bool> {
     let h = core::f64::consts::FRAC_1_SQRT_2;
-    ((c - h).abs() <= SNAP && (s.abs() - h).abs() <= SNAP).then_some(s < 0.0)
+    let SinCos { sin, cos } = half;
+    ((cos - h).abs() <= SNAP && (sin.abs() - h).abs() <= SNAP).then_some(sin < 0.0)
 }
 
-/// `(c, s)` scaled to unit length.
-fn unit_pair(c: f64, s: f64) -> (f64, f64) {
-    let n = c.hypot(s);
-    (c / n, s / n)
+/// The sine and cosine of the angle of the point `(cos, sin)`: the point scaled to unit
+/// length.
+fn unit_sin_cos(sin: f64, cos: f64) -> SinCos {
+    let n = cos.hypot(sin);
+    SinCos {
+        sin: sin / n,
+        cos: cos / n,
+    }
 }
 
 impl DqConstant {
@@ -280,14 +287,14 @@ impl DqConstant {
         let rotation = if small(r.x) && small(r.y) && small(r.z) && r.w > 0.0 {
             DqRotation::Identity
         } else if small(r.y) && small(r.z) {
-            let (c, s) = unit_pair(r.w, r.x);
-            quarter(c, s).map_or(DqRotation::X(c, s), |neg| DqRotation::Quarter(Axis::X, neg))
+            let half = unit_sin_cos(r.x, r.w);
+            quarter(half).map_or(DqRotation::X(half), |neg| DqRotation::Quarter(Axis::X, neg))
         } else if small(r.x) && small(r.z) {
-            let (c, s) = unit_pair(r.w, r.y);
-            quarter(c, s).map_or(DqRotation::Y(c, s), |neg| DqRotation::Quarter(Axis::Y, neg))
+            let half = unit_sin_cos(r.y, r.w);
+            quarter(half).map_or(DqRotation::Y(half), |neg| DqRotation::Quarter(Axis::Y, neg))
         } else if small(r.x) && small(r.y) {
-            let (c, s) = unit_pair(r.w, r.z);
-            quarter(c, s).map_or(DqRotation::Z(c, s), |neg| DqRotation::Quarter(Axis::Z, neg))
+            let half = unit_sin_cos(r.z, r.w);
+            quarter(half).map_or(DqRotation::Z(half), |neg| DqRotation::Quarter(Axis::Z, neg))
         } else {
             DqRotation::General(r)
         };
@@ -307,9 +314,9 @@ impl DqConstant {
                 quarter_turn(t.real(), axis, neg),
                 quarter_turn(t.dual(), axis, neg),
             ),
-            DqRotation::X(c, s) => t.mul_rot_x(c, s),
-            DqRotation::Y(c, s) => t.mul_rot_y(c, s),
-            DqRotation::Z(c, s) => t.mul_rot_z(c, s),
+            DqRotation::X(half) => t.mul_rot_x(half),
+            DqRotation::Y(half) => t.mul_rot_y(half),
+            DqRotation::Z(half) => t.mul_rot_z(half),
             DqRotation::General(q) => t.mul_rotation(q),
         }
     }
@@ -327,25 +334,24 @@ impl DqJointStep {
     /// `t · origin · motion(q)`: one half-angle `sin_cos` for a revolute joint.
     #[inline(always)]
     pub(crate) fn apply(&self, t: UnitDualQuaternion, q: f64) -> UnitDualQuaternion {
-        let (s, c) = if self.prismatic {
-            (0.0, 1.0)
+        let half = if self.prismatic {
+            SinCos::ZERO
         } else {
             sin_cos(0.5 * q)
         };
-        self.apply_with(t, q, s, c)
+        self.apply_with(t, q, half)
     }
 
-    /// `t · origin · motion(q)`, given `s = sin(q/2)`, `c = cos(q/2)` (unused when
+    /// `t · origin · motion(q)`, given `half`, the sine and cosine of `q/2` (unused when
     /// prismatic).
     #[inline(always)]
     pub(crate) fn apply_with(
         &self,
         t: UnitDualQuaternion,
         q: f64,
-        s: f64,
-        c: f64,
+        half: SinCos,
     ) -> UnitDualQuaternion {
-        self.motion_with(self.origin.apply(t), q, s, c)
+        self.motion_with(self.origin.apply(t), q, half)
     }
 
     /// `t · motion(q)` (no origin), given the half-angle sine and cosine.
@@ -354,8 +360,7 @@ impl DqJointStep {
         &self,
         t: UnitDualQuaternion,
         q: f64,
-        s: f64,
-        c: f64,
+        half: SinCos,
     ) -> UnitDualQuaternion {
         if self.prismatic {
             let a = match self.axis {
@@ -367,10 +372,11 @@ impl DqJointStep {
             return t.mul_translation([q * a[0], q * a[1], q * a[2]]);
         }
         match self.axis {
-            AxisKind::X(sign) => t.mul_rot_x(c, sign * s),
-            AxisKind::Y(sign) => t.mul_rot_y(c, sign * s),
-            AxisKind::Z(sign) => t.mul_rot_z(c, sign * s),
+            AxisKind::X(sign) => t.mul_rot_x(half.with_sin_scaled(sign)),
+            AxisKind::Y(sign) => t.mul_rot_y(half.with_sin_scaled(sign)),
+            AxisKind::Z(sign) => t.mul_rot_z(half.with_sin_scaled(sign)),
             AxisKind::General(a) => {
+                let SinCos { sin: s, cos: c } = half;
                 t.mul_rotation(Quaternion::new(c, s * a[0], s * a[1], s * a[2]))
             }
         }
@@ -419,10 +425,16 @@ impl DqConstant {
         let h = core::f64::consts::FRAC_1_SQRT_2;
         let turn = match self.rotation {
             DqRotation::Identity => None,
-            DqRotation::Quarter(axis, negative) => Some((axis, h, if negative { -h } else { h })),
-            DqRotation::X(c, s) => Some((Axis::X, c, s)),
-            DqRotation::Y(c, s) => Some((Axis::Y, c, s)),
-            DqRotation::Z(c, s) => Some((Axis::Z, c, s)),
+            DqRotation::Quarter(axis, negative) => Some((
+                axis,
+                SinCos {
+                    sin: if negative { -h } else { h },
+                    cos: h,
+                },
+            )),
+            DqRotation::X(half) => Some((Axis::X, half)),
+            DqRotation::Y(half) => Some((Axis::Y, half)),
+            DqRotation::Z(half) => Some((Axis::Z, half)),
             DqRotation::General(_) => return crate::axis_steps::AxisTip::Constant(*self),
         };
         crate::axis_steps::AxisTip::Lanes {
@@ -438,10 +450,10 @@ enum MatrixRotation {
     Identity,
     /// A quarter turn about a coordinate axis: a signed exchange of two columns.
     Quarter(Axis, bool),
-    /// Rotation about x with full-angle cosine and sine.
-    X(f64, f64),
-    Y(f64, f64),
-    Z(f64, f64),
+    /// Rotation about x, by the full angle's sine and cosine.
+    X(SinCos),
+    Y(SinCos),
+    Z(SinCos),
     General(Matrix3<f64>),
 }
 
@@ -479,18 +491,18 @@ impl MatrixConstant {
         let rotation = if about_x && about_y && about_z && m.diagonal().iter().all(|d| *d > 0.0) {
             MatrixRotation::Identity
         } else if about_x && m[(0, 0)] > 0.0 {
-            let (c, s) = unit_pair(m[(1, 1)], m[(2, 1)]);
-            quarter_matrix(c, s).map_or(MatrixRotation::X(c, s), |n| {
+            let angle = unit_sin_cos(m[(2, 1)], m[(1, 1)]);
+            quarter_matrix(angle).map_or(MatrixRotation::X(angle), |n| {
                 MatrixRotation::Quarter(Axis::X, n)
             })
         } else if about_y && m[(1, 1)] > 0.0 {
-            let (c, s) = unit_pair(m[(0, 0)], m[(0, 2)]);
-            quarter_matrix(c, s).map_or(MatrixRotation::Y(c, s), |n| {
+            let angle = unit_sin_cos(m[(0, 2)], m[(0, 0)]);
+            quarter_matrix(angle).map_or(MatrixRotation::Y(angle), |n| {
                 MatrixRotation::Quarter(Axis::Y, n)
             })
         } else if about_z && m[(2, 2)] > 0.0 {
-            let (c, s) = unit_pair(m[(0, 0)], m[(1, 0)]);
-            quarter_matrix(c, s).map_or(MatrixRotation::Z(c, s), |n| {
+            let angle = unit_sin_cos(m[(1, 0)], m[(0, 0)]);
+            quarter_matrix(angle).map_or(MatrixRotation::Z(angle), |n| {
                 MatrixRotation::Quarter(Axis::Z, n)
             })
         } else {
@@ -519,18 +531,20 @@ impl MatrixConstant {
             MatrixRotation::Quarter(Axis::X, neg) => swap_columns(&mut iso.r, 1, 2, neg),
             MatrixRotation::Quarter(Axis::Y, neg) => swap_columns(&mut iso.r, 2, 0, neg),
             MatrixRotation::Quarter(Axis::Z, neg) => swap_columns(&mut iso.r, 0, 1, neg),
-            MatrixRotation::X(c, s) => rotate_columns(&mut iso.r, 1, 2, c, s),
-            MatrixRotation::Y(c, s) => rotate_columns(&mut iso.r, 2, 0, c, s),
-            MatrixRotation::Z(c, s) => rotate_columns(&mut iso.r, 0, 1, c, s),
+            MatrixRotation::X(angle) => rotate_columns(&mut iso.r, 1, 2, angle),
+            MatrixRotation::Y(angle) => rotate_columns(&mut iso.r, 2, 0, angle),
+            MatrixRotation::Z(angle) => rotate_columns(&mut iso.r, 0, 1, angle),
             MatrixRotation::General(m) => iso.r *= m,
         }
     }
 }
 
-/// `R ← R · Rot` for a rotation by (c, s) in the plane of columns `i → j` (the two columns a
-/// coordinate-axis rotation touches): `col_i' = c col_i + s col_j`, `col_j' = c col_j − s col_i`.
+/// `R ← R · Rot` for a rotation by the angle with sine `s` and cosine `c` in the plane of
+/// columns `i → j` (the two columns a coordinate-axis rotation touches):
+/// `col_i' = c col_i + s col_j`, `col_j' = c col_j − s col_i`.
 #[inline(always)]
-fn rotate_columns(r: &mut Matrix3<f64>, i: usize, j: usize, c: f64, s: f64) {
+fn rotate_columns(r: &mut Matrix3<f64>, i: usize, j: usize, angle: SinCos) {
+    let SinCos { sin: s, cos: c } = angle;
     for row in 0..3 {
         let (a, b) = (r[(row, i)], r[(row, j)]);
         r[(row, i)] = c * a + s * b;
@@ -538,13 +552,14 @@ fn rotate_columns(r: &mut Matrix3<f64>, i: usize, j: usize, c: f64, s: f64) {
     }
 }
 
-/// Whether the full-angle pair `(c, s)` is a quarter turn (`c = 0`, `s = ±1`), within
-/// rounding.
-fn quarter_matrix(c: f64, s: f64) -> Option<bool> {
-    (c.abs() <= SNAP && (s.abs() - 1.0).abs() <= SNAP).then_some(s < 0.0)
+/// Whether the full angle's sine and cosine are a quarter turn (cosine 0, sine ±1), within
+/// rounding (`Some(negative)`).
+fn quarter_matrix(angle: SinCos) -> Option<bool> {
+    let SinCos { sin, cos } = angle;
+    (cos.abs() <= SNAP && (sin.abs() - 1.0).abs() <= SNAP).then_some(sin < 0.0)
 }
 
-/// [`rotate_columns`] with `c = 0`, `s = ∓1`: `col_i' = ±col_j`, `col_j' = ∓col_i`.
+/// [`rotate_columns`] with cosine 0, sine ∓1: `col_i' = ±col_j`, `col_j' = ∓col_i`.
 #[inline(always)]
 fn swap_columns(r: &mut Matrix3<f64>, i: usize, j: usize, negative: bool) {
     for row in 0..3 {
@@ -568,17 +583,17 @@ pub(crate) struct MatrixJointStep {
 }
 
 impl MatrixJointStep {
-    /// `iso ← iso · origin · motion(q)`, given `s = sin q`, `c = cos q` (unused when
+    /// `iso ← iso · origin · motion(q)`, given the sine and cosine of `q` (unused when
     /// prismatic).
     #[inline(always)]
-    pub(crate) fn apply_with(&self, iso: &mut Iso, q: f64, s: f64, c: f64) {
+    pub(crate) fn apply_with(&self, iso: &mut Iso, q: f64, angle: SinCos) {
         self.origin.apply(iso);
-        self.motion_with(iso, q, s, c);
+        self.motion_with(iso, q, angle);
     }
 
-    /// `iso ← iso · motion(q)` (no origin), given the sine and cosine.
+    /// `iso ← iso · motion(q)` (no origin), given the sine and cosine of `q`.
     #[inline(always)]
-    pub(crate) fn motion_with(&self, iso: &mut Iso, q: f64, s: f64, c: f64) {
+    pub(crate) fn motion_with(&self, iso: &mut Iso, q: f64, angle: SinCos) {
         if self.prismatic {
             let a = match self.axis {
                 AxisKind::X(sign) => Vector3::new(sign, 0.0, 0.0),
@@ -590,10 +605,10 @@ impl MatrixJointStep {
             return;
         }
         match self.axis {
-            AxisKind::X(sign) => rotate_columns(&mut iso.r, 1, 2, c, sign * s),
-            AxisKind::Y(sign) => rotate_columns(&mut iso.r, 2, 0, c, sign * s),
-            AxisKind::Z(sign) => rotate_columns(&mut iso.r, 0, 1, c, sign * s),
-            AxisKind::General(a) => iso.r *= matrix_axis_angle(a, c, s),
+            AxisKind::X(sign) => rotate_columns(&mut iso.r, 1, 2, angle.with_sin_scaled(sign)),
+            AxisKind::Y(sign) => rotate_columns(&mut iso.r, 2, 0, angle.with_sin_scaled(sign)),
+            AxisKind::Z(sign) => rotate_columns(&mut iso.r, 0, 1, angle.with_sin_scaled(sign)),
+            AxisKind::General(a) => iso.r *= matrix_axis_angle(a, angle),
         }
     }
 }

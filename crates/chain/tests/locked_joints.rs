@@ -180,8 +180,12 @@ fn numeric_ik_solves_the_locked_chain() {
     assert!(report.converged, "{report:?}");
     let mut full_q = out.to_vec();
     full_q.insert(2, 0.7);
-    let (rotation, position) = arm.fk(&full_q).unwrap().distance(target);
-    assert!(rotation <= 1e-10 && position <= 1e-10);
+    assert!(
+        arm.fk(&full_q)
+            .unwrap()
+            .distance(target)
+            .within(1e-10, 1e-10)
+    );
 }
 
 #[test]

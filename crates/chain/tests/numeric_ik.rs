@@ -105,7 +105,10 @@ fn solve_checked(
         within_limits(chain, &out),
         "answer {out:?} outside the limits"
     );
-    let (angle, distance) = chain.fk(&out).unwrap().distance(*target);
+    let dq_core::PoseDistance {
+        rotation: angle,
+        translation: distance,
+    } = chain.fk(&out).unwrap().distance(*target);
     assert!((distance - report.position_error).abs() < 1e-15);
     assert!((angle - report.rotation_error).abs() < 1e-12);
     if report.converged {

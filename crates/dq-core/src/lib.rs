@@ -6,7 +6,10 @@
 //! - [`DualQuaternion`]: general dual quaternions `real + ε dual`, for algebra;
 //! - [`UnitDualQuaternion`]: rigid transforms `q_r + ε ½ t q_r`, with the specialised
 //!   products forward kinematics uses ([`UnitDualQuaternion::mul_rot_z`] and friends);
-//! - [`sin_cos`]: an inlinable sine/cosine pair for the joint angles;
+//! - [`SinCos`]: the sine and cosine of an angle by name, as the joint products take them;
+//! - [`wrap_angle`]: an angle brought into (−π, π];
+//! - [`fast`]: the fast-math toolkit of the other crates (inlinable `sin_cos`, `atan2`,
+//!   and their two-lane forms);
 //! - [`DualNumber`]: `re + ε du`, the norm of a dual quaternion;
 //! - [`Screw`]: screw parameters (Chasles), behind the dual-quaternion [`log`](UnitDualQuaternion::log),
 //!   [`exp`](UnitDualQuaternion::exp), [`powf`](UnitDualQuaternion::powf) and
@@ -28,29 +31,28 @@
 //! assert!((p[0] - 1.0).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
 //! ```
 
-mod atan;
+mod angle;
 mod dual_number;
 mod dual_quaternion;
 mod dual_quaternion_ops;
 mod error;
+pub mod fast;
 mod nalgebra_interop;
 pub mod pair;
 mod quaternion;
 mod quaternion_conversion;
 mod quaternion_log_exp;
 mod screw;
-mod trig;
+mod sin_cos;
 mod udq_conversion;
 mod unit_dual_quaternion;
 
-pub use atan::{atan2, atan2_array, atan2_pair, atan2_pair_regular};
+pub use angle::wrap_angle;
 pub use dual_number::DualNumber;
 pub use dual_quaternion::DualQuaternion;
 pub use error::DqError;
 pub use nalgebra_interop::CONVERSION_TOLERANCE;
 pub use quaternion::Quaternion;
 pub use screw::Screw;
-pub use trig::{
-    SIN_COS_BATCH, round_small, sin_cos, sin_cos_array, sin_cos_batch, wrap_angle, wrap_angle_pair,
-};
-pub use unit_dual_quaternion::UnitDualQuaternion;
+pub use sin_cos::SinCos;
+pub use unit_dual_quaternion::{PoseDistance, UnitDualQuaternion};

@@ -2,7 +2,7 @@
 
 use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use crate::DqError;
+use crate::{DqError, SinCos};
 
 /// A quaternion `w + x i + y j + z k` (Hamilton convention, `i j = k`).
 ///
@@ -258,7 +258,8 @@ impl Quaternion {
     #[inline]
     #[must_use]
     pub fn from_axis_angle(axis: [f64; 3], angle: f64) -> Self {
-        let (s, c) = crate::sin_cos(0.5 * angle);
+        let half = crate::fast::sin_cos(0.5 * angle);
+        let (s, c) = (half.sin, half.cos);
         Self::new(c, s * axis[0], s * axis[1], s * axis[2])
     }
 
@@ -272,7 +273,7 @@ impl Quaternion {
     #[inline]
     #[must_use]
     pub fn rot_x(angle: f64) -> Self {
-        let (s, c) = crate::sin_cos(0.5 * angle);
+        let crate::SinCos { sin: s, cos: c } = crate::fast::sin_cos(0.5 * angle);
         Self::new(c, s, 0.0, 0.0)
     }
 
@@ -286,7 +287,7 @@ impl Quaternion {
     #[inline]
     #[must_use]
     pub fn rot_y(angle: f64) -> Self {
-        let (s, c) = crate::sin_cos(0.5 * angle);
+        let crate::SinCos { sin: s, cos: c } = crate::fast::sin_cos(0.5 * angle);
         Self::new(c, 0.0, s, 0.0)
     }
 
@@ -300,7 +301,7 @@ impl Quaternion {
     #[inline]
     #[must_use]
     pub fn rot_z(angle: f64) -> Self {
-        let (s, c) = crate::sin_cos(0.5 * angle);
+        let crate::SinCos { sin: s, cos: c } = crate::fast::sin_cos(0.5 * angle);
         Self::new(c, 0.0, 0.0, s)
     }
 
@@ -330,17 +331,18 @@ impl Quaternion {
     }
 
     /// `self * (c + s i)`: the product with a rotation about x given by the half-angle
-    /// cosine `c` and sine `s` (8 multiplies instead of 16).
+    /// sine `s` and cosine `c` (8 multiplies instead of 16).
     ///
     /// ```
-    /// use dq_core::Quaternion;
+    /// use dq_core::{Quaternion, SinCos};
     /// let q = Quaternion::new(0.5, 0.5, 0.5, 0.5);
     /// let (s, c) = 0.3f64.sin_cos();
-    /// assert_eq!(q.mul_x(c, s), q * Quaternion::new(c, s, 0.0, 0.0));
+    /// assert_eq!(q.mul_x(SinCos { sin: s, cos: c }), q * Quaternion::new(c, s, 0.0, 0.0));
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn mul_x(self, c: f64, s: f64) -> Self {
+    pub fn mul_x(self, half: SinCos) -> Self {
+        let SinCos { sin: s, cos: c } = half;
         Self::new(
             self.w * c - self.x * s,
             self.x * c + self.w * s,
@@ -349,17 +351,18 @@ impl Quaternion {
         )
     }
 
-    /// `self * (c + s j)`: the product with a rotation about y (half-angle cosine and sine).
+    /// `self * (c + s j)`: the product with a rotation about y (half-angle sine and cosine).
     ///
     /// ```
-    /// use dq_core::Quaternion;
+    /// use dq_core::{Quaternion, SinCos};
     /// let q = Quaternion::new(0.5, 0.5, 0.5, 0.5);
     /// let (s, c) = 0.3f64.sin_cos();
-    /// assert_eq!(q.mul_y(c, s), q * Quaternion::new(c, 0.0, s, 0.0));
+    /// assert_eq!(q.mul_y(SinCos { sin: s, cos: c }), q * Quaternion::new(c, 0.0, s, 0.0));
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn mul_y(self, c: f64, s: f64) -> Self {
+    pub fn mul_y(self, half: SinCos) -> Self {
+        let SinCos { sin: s, cos: c } = half;
         Self::new(
             self.w * c - self.y * s,
             self.x * c - self.z * s,
@@ -368,17 +371,18 @@ impl Quaternion {
         )
     }
 
-    /// `self * (c + s k)`: the product with a rotation about z (half-angle cosine and sine).
+    /// `self * (c + s k)`: the product with a rotation about z (half-angle sine and cosine).
     ///
     /// ```
-    /// use dq_core::Quaternion;
+    /// use dq_core::{Quaternion, SinCos};
     /// let q = Quaternion::new(0.5, 0.5, 0.5, 0.5);
     /// let (s, c) = 0.3f64.sin_cos();
-    /// assert_eq!(q.mul_z(c, s), q * Quaternion::new(c, 0.0, 0.0, s));
+    /// assert_eq!(q.mul_z(SinCos { sin: s, cos: c }), q * Quaternion::new(c, 0.0, 0.0, s));
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn mul_z(self, c: f64, s: f64) -> Self {
+    pub fn mul_z(self, half: SinCos) -> Self {
+        let SinCos { sin: s, cos: c } = half;
         Self::new(
             self.w * c - self.z * s,
             self.x * c + self.y * s,

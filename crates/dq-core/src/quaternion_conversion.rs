@@ -41,7 +41,7 @@ impl Quaternion {
     #[inline]
     #[must_use]
     pub fn rotation_angle(self) -> f64 {
-        2.0 * crate::atan2(norm3(self.vector()), self.w.abs())
+        2.0 * crate::fast::atan2(norm3(self.vector()), self.w.abs())
     }
 
     /// The angle in `[0, π]` of the rotation taking `self` to `other` (`self* · other`), both

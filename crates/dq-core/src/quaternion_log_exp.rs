@@ -10,7 +10,7 @@ const SERIES_LIMIT: f64 = 1e-3;
 /// `sin x / x` and `cos x`, accurate at and near `x = 0`.
 #[inline]
 pub(crate) fn sinc_cos(x: f64) -> (f64, f64) {
-    let (s, c) = crate::sin_cos(x);
+    let crate::SinCos { sin: s, cos: c } = crate::fast::sin_cos(x);
     if x.abs() < SERIES_LIMIT {
         let x2 = x * x;
         (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0), c)

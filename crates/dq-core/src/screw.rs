@@ -150,7 +150,7 @@ impl UnitDualQuaternion {
             pitch: d,
             moment: m,
         } = screw;
-        let (sin, cos) = crate::sin_cos(0.5 * angle);
+        let crate::SinCos { sin, cos } = crate::fast::sin_cos(0.5 * angle);
         let half_d = 0.5 * d;
         let real = Quaternion::new(cos, sin * l[0], sin * l[1], sin * l[2]);
         let dual = Quaternion::new(

@@ -2,7 +2,7 @@
 
 use core::ops::{Mul, MulAssign};
 
-use crate::{DqError, DualQuaternion, Quaternion};
+use crate::{DqError, DualQuaternion, Quaternion, SinCos};
 
 /// A rigid transform (rotation followed by translation) as a unit dual quaternion
 /// `q_r + ε q_d`, with `|q_r| = 1` and `q_d = ½ t q_r` (so `q_r · q_d = 0`).
@@ -353,60 +353,60 @@ impl UnitDualQuaternion {
         DualQuaternion::new(self.real, self.dual)
     }
 
-    /// `self * Rx(θ)` where `c = cos(θ/2)` and `s = sin(θ/2)`: a revolute joint about its
+    /// `self * Rx(θ)`, given `half`, the sine and cosine of `θ/2`: a revolute joint about its
     /// local x axis, in 16 multiplies instead of the 48 of a general product.
     ///
     /// ```
     /// use dq_core::{Quaternion, UnitDualQuaternion};
     /// let t = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_y(0.2), [1.0, 2.0, 3.0]);
-    /// let (s, c) = 0.35f64.sin_cos();
-    /// let fast = t.mul_rot_x(c, s);
+    /// let half = dq_core::fast::sin_cos(0.35);
+    /// let fast = t.mul_rot_x(half);
     /// let slow = t * UnitDualQuaternion::from_rotation_translation(Quaternion::rot_x(0.7), [0.0; 3]);
     /// assert!(fast.approx_eq(slow, 1e-15));
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn mul_rot_x(self, c: f64, s: f64) -> Self {
+    pub fn mul_rot_x(self, half: SinCos) -> Self {
         Self {
-            real: self.real.mul_x(c, s),
-            dual: self.dual.mul_x(c, s),
+            real: self.real.mul_x(half),
+            dual: self.dual.mul_x(half),
         }
     }
 
-    /// `self * Ry(θ)` with `c = cos(θ/2)`, `s = sin(θ/2)`.
+    /// `self * Ry(θ)`, given `half`, the sine and cosine of `θ/2`.
     ///
     /// ```
     /// use dq_core::{Quaternion, UnitDualQuaternion};
     /// let t = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_z(0.2), [1.0, 2.0, 3.0]);
-    /// let (s, c) = 0.35f64.sin_cos();
+    /// let half = dq_core::fast::sin_cos(0.35);
     /// let slow = t * UnitDualQuaternion::from_rotation_translation(Quaternion::rot_y(0.7), [0.0; 3]);
-    /// assert!(t.mul_rot_y(c, s).approx_eq(slow, 1e-15));
+    /// assert!(t.mul_rot_y(half).approx_eq(slow, 1e-15));
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn mul_rot_y(self, c: f64, s: f64) -> Self {
+    pub fn mul_rot_y(self, half: SinCos) -> Self {
         Self {
-            real: self.real.mul_y(c, s),
-            dual: self.dual.mul_y(c, s),
+            real: self.real.mul_y(half),
+            dual: self.dual.mul_y(half),
         }
     }
 
-    /// `self * Rz(θ)` with `c = cos(θ/2)`, `s = sin(θ/2)`: the joint product of every DH and
-    /// UR chain.
+    /// `self * Rz(θ)`, given `half`, the sine and cosine of `θ/2`: the joint product of every
+    /// DH and UR chain.
     ///
     /// ```
     /// use dq_core::{Quaternion, UnitDualQuaternion};
     /// let t = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_x(0.2), [1.0, 2.0, 3.0]);
-    /// let (s, c) = 0.35f64.sin_cos();
+    /// let half = dq_core::fast::sin_cos(0.35);
     /// let slow = t * UnitDualQuaternion::from_rotation_translation(Quaternion::rot_z(0.7), [0.0; 3]);
-    /// assert!(t.mul_rot_z(c, s).approx_eq(slow, 1e-15));
+    /// assert!(t.mul_rot_z(half).approx_eq(slow, 1e-15));
     /// ```
     #[inline(always)]
     #[must_use]
-    pub fn mul_rot_z(self, c: f64, s: f64) -> Self {
+    pub fn mul_rot_z(self, half: SinCos) -> Self {
         Self {
-            real: self.real.mul_z(c, s),
-            dual: self.dual.mul_z(c, s),
+            real: self.real.mul_z(half),
+            dual: self.dual.mul_z(half),
         }
     }
 
@@ -471,26 +471,64 @@ impl UnitDualQuaternion {
         close(1.0) || close(-1.0)
     }
 
-    /// The distance between two poses: `(rotation angle, translation distance)` of
-    /// `self⁻¹ · other`, in radians and length units; independent of the `q`/`−q` sign.
+    /// The distance between two poses: the rotation angle of `self⁻¹ · other` and the
+    /// distance between the two origins, by name; independent of the `q`/`−q` sign.
     ///
     /// ```
     /// use dq_core::{Quaternion, UnitDualQuaternion};
     /// let a = UnitDualQuaternion::IDENTITY;
     /// let b = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_z(0.5), [3.0, 4.0, 0.0]);
-    /// let (angle, dist) = a.distance(b);
-    /// assert!((angle - 0.5).abs() < 1e-15 && (dist - 5.0).abs() < 1e-15);
+    /// let d = a.distance(b);
+    /// assert!((d.rotation - 0.5).abs() < 1e-15 && (d.translation - 5.0).abs() < 1e-15);
     /// ```
     #[must_use]
-    pub fn distance(self, other: Self) -> (f64, f64) {
+    pub fn distance(self, other: Self) -> PoseDistance {
         let rel = self.real.conjugate() * other.real;
         let v = rel.vector();
         let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         // 2·atan2(|v|, |w|) is accurate at both small and large angles.
-        let angle = 2.0 * crate::atan2(s, rel.w.abs());
+        let rotation = 2.0 * crate::fast::atan2(s, rel.w.abs());
         let (ta, tb) = (self.translation(), other.translation());
         let d = [tb[0] - ta[0], tb[1] - ta[1], tb[2] - ta[2]];
-        (angle, (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+        PoseDistance {
+            rotation,
+            translation: (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt(),
+        }
+    }
+}
+
+/// How far apart two poses are ([`UnitDualQuaternion::distance`]): rotation and
+/// translation by name, since they are in different units.
+///
+/// ```
+/// use dq_core::{Quaternion, UnitDualQuaternion};
+/// let b = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_x(0.25), [0.0, 0.0, 2.0]);
+/// let d = UnitDualQuaternion::IDENTITY.distance(b);
+/// assert!((d.rotation - 0.25).abs() < 1e-15);
+/// assert!((d.translation - 2.0).abs() < 1e-15);
+/// assert!(d.within(0.3, 2.0) && !d.within(0.2, 2.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseDistance {
+    /// The angle of the relative rotation, radians in `[0, π]`.
+    pub rotation: f64,
+    /// The distance between the two origins, in the poses' length unit.
+    pub translation: f64,
+}
+
+impl PoseDistance {
+    /// Whether the rotation is at most `rotation` and the translation at most `translation`
+    /// (false if either distance is NaN).
+    ///
+    /// ```
+    /// use dq_core::UnitDualQuaternion;
+    /// let same = UnitDualQuaternion::IDENTITY.distance(UnitDualQuaternion::IDENTITY);
+    /// assert!(same.within(0.0, 0.0));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn within(self, rotation: f64, translation: f64) -> bool {
+        self.rotation <= rotation && self.translation <= translation
     }
 }
 

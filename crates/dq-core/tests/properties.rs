@@ -160,8 +160,8 @@ proptest! {
         let e = pose_diff(step(t1), step(t2));
         prop_assert!(e < 5e-15, "error {e:e}");
         let rel = a.inverse() * b;
-        let (whole_angle, _) = a.distance(b);
-        let (step_angle, _) = a.sclerp(b, t1).distance(a.sclerp(b, t1 + dt));
+        let whole_angle = a.distance(b).rotation;
+        let step_angle = a.sclerp(b, t1).distance(a.sclerp(b, t1 + dt)).rotation;
         prop_assert!((step_angle - dt * whole_angle).abs() < 2e-15);
         prop_assert!(whole_angle <= std::f64::consts::PI);
         // The step is the Δ-th power of the short-way relative motion.
@@ -244,23 +244,24 @@ proptest! {
     /// The specialised products equal the general product they replace: bound 4e-15.
     #[test]
     fn specialised_products_equal_general_products(t in pose(), angle in -7.0f64..7.0, q in rotation(), v in translation()) {
-        let (s, c) = dq_core::sin_cos(0.5 * angle);
+        let half = dq_core::fast::sin_cos(0.5 * angle);
+        let (s, c) = (half.sin, half.cos);
         let pure_rot = |r: Quaternion| UnitDualQuaternion::from_rotation_translation(r, [0.0; 3]);
-        let pairs = [
-            (t.mul_rot_x(c, s), t * pure_rot(Quaternion::new(c, s, 0.0, 0.0))),
-            (t.mul_rot_y(c, s), t * pure_rot(Quaternion::new(c, 0.0, s, 0.0))),
-            (t.mul_rot_z(c, s), t * pure_rot(Quaternion::new(c, 0.0, 0.0, s))),
+        let products = [
+            (t.mul_rot_x(half), t * pure_rot(Quaternion::new(c, s, 0.0, 0.0))),
+            (t.mul_rot_y(half), t * pure_rot(Quaternion::new(c, 0.0, s, 0.0))),
+            (t.mul_rot_z(half), t * pure_rot(Quaternion::new(c, 0.0, 0.0, s))),
             (t.mul_rotation(q), t * pure_rot(q)),
             (t.mul_translation(v), t * UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, v)),
         ];
-        for (fast, slow) in pairs {
+        for (fast, slow) in products {
             let e = pose_diff(fast, slow);
             prop_assert!(e < 4e-15, "error {e:e}");
         }
         let r = t.rotation();
-        prop_assert!(rotation_diff(r.mul_x(c, s), r * Quaternion::new(c, s, 0.0, 0.0)) < 1e-15);
-        prop_assert!(rotation_diff(r.mul_y(c, s), r * Quaternion::new(c, 0.0, s, 0.0)) < 1e-15);
-        prop_assert!(rotation_diff(r.mul_z(c, s), r * Quaternion::new(c, 0.0, 0.0, s)) < 1e-15);
+        prop_assert!(rotation_diff(r.mul_x(half), r * Quaternion::new(c, s, 0.0, 0.0)) < 1e-15);
+        prop_assert!(rotation_diff(r.mul_y(half), r * Quaternion::new(c, 0.0, s, 0.0)) < 1e-15);
+        prop_assert!(rotation_diff(r.mul_z(half), r * Quaternion::new(c, 0.0, 0.0, s)) < 1e-15);
     }
 
     /// Screw parameters reproduce the transform, with a unit axis and a moment orthogonal to

@@ -3,6 +3,7 @@
 mod common;
 
 use common::*;
+use dq_core::fast::sin_cos;
 use dq_core::{DualQuaternion, Quaternion, UnitDualQuaternion, pair};
 use proptest::prelude::*;
 use std::f64::consts::FRAC_PI_2;
@@ -127,14 +128,20 @@ fn ur5_known_pose_with_specialised_products() {
     ];
     let q = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
     let mut t = UnitDualQuaternion::IDENTITY;
-    for (theta, (d, a, alpha)) in q.iter().zip(dh) {
-        let (s, c) = dq_core::sin_cos(0.5 * theta);
-        let (sa, ca) = dq_core::sin_cos(0.5 * alpha);
+    let mut general = UnitDualQuaternion::IDENTITY;
+    let rotation = |r: Quaternion| UnitDualQuaternion::from_rotation_translation(r, [0.0; 3]);
+    for (&theta, (d, a, alpha)) in q.iter().zip(dh) {
         t = t
-            .mul_rot_z(c, s)
+            .mul_rot_z(sin_cos(0.5 * theta))
             .mul_translation([a, 0.0, d])
-            .mul_rot_x(ca, sa);
+            .mul_rot_x(sin_cos(0.5 * alpha));
+        // Rz(θ) · Trans(a, 0, d) · Rx(α) as three general 48-multiply products.
+        general = general
+            * rotation(Quaternion::rot_z(theta))
+            * UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [a, 0.0, d])
+            * rotation(Quaternion::rot_x(alpha));
     }
+    assert!(pose_diff(t, general) < 1e-15, "{t:?} vs {general:?}");
     let p = t.translation();
     assert!(
         max_diff3(p, [-0.588803324, -0.241363103, 0.367353614]) < 1e-9,

@@ -1,5 +1,5 @@
 //! Fast, accurate `sin`/`cos`, of one angle or of a joint vector two lanes at a time, and
-//! angle wrapping.
+//! angle wrapping two lanes at a time.
 //!
 //! Forward kinematics needs one sine/cosine pair per joint, and a libm `sin_cos` call costs
 //! about as much as the whole rest of a six-joint product. The standard library offers no
@@ -9,11 +9,13 @@
 //! Microsystems with fdlibm, freely usable). The result is within about one unit in the
 //! last place of the correctly rounded value for |x| ≤ 1e5; larger or non-finite arguments
 //! fall back to the standard library. The lane forms ([`sin_cos_batch`], [`sin_cos_array`],
-//! [`wrap_angle_pair`]) use `wide`'s two-lane vectors (SSE2 on every x86-64, NEON on
+//! [`wrap_angle_lanes`]) use `wide`'s two-lane vectors (SSE2 on every x86-64, NEON on
 //! aarch64) and give the same bits as the scalar forms.
 
 // The constants are fdlibm's published values, kept digit for digit.
 #![allow(clippy::excessive_precision, clippy::neg_cmp_op_on_partial_ord)]
+
+use crate::SinCos;
 
 /// π/2 split into a 33-bit head (so `k * PIO2_HI` is exact for |k| < 2^20) and a tail.
 const PIO2_HI: f64 = 1.570_796_326_734_125_614_17;
@@ -57,43 +59,45 @@ fn kernel(r: f64) -> (f64, f64) {
     (s, c)
 }
 
-/// Returns `(sin x, cos x)`.
+/// The sine and cosine of `x`.
 ///
 /// Agrees with [`f64::sin_cos`] to about one unit in the last place and is several times
 /// faster: it inlines into the caller, shares the argument reduction, and has no branch on
 /// the quadrant (random joint angles make it unpredictable) nor a libm call for rounding.
 ///
 /// ```
-/// let (s, c) = dq_core::sin_cos(0.5);
-/// assert!((s - 0.5f64.sin()).abs() < 1e-16);
-/// assert!((c - 0.5f64.cos()).abs() < 1e-16);
+/// let a = dq_core::fast::sin_cos(0.5);
+/// assert!((a.sin - 0.5f64.sin()).abs() < 1e-16);
+/// assert!((a.cos - 0.5f64.cos()).abs() < 1e-16);
 /// ```
 #[inline]
 #[must_use]
-pub fn sin_cos(x: f64) -> (f64, f64) {
+pub fn sin_cos(x: f64) -> SinCos {
     // NaN, infinities and huge arguments go to the standard library.
-    if !(x.abs() <= FAST_LIMIT) {
-        return x.sin_cos();
-    }
-    sin_cos_fast(x)
+    let (sin, cos) = if x.abs() <= FAST_LIMIT {
+        sin_cos_fast(x)
+    } else {
+        x.sin_cos()
+    };
+    SinCos { sin, cos }
 }
 
 /// Lanes of [`sin_cos_batch`].
 pub const SIN_COS_BATCH: usize = 8;
 
-/// `(sin(scale·q[i]), cos(scale·q[i]))` for every `i < q.len() ≤` [`SIN_COS_BATCH`], two
+/// The sine and cosine of `scale·q[i]` for every `i < q.len() ≤` [`SIN_COS_BATCH`], two
 /// lanes at a time and without branches (forward kinematics knows all its joint angles up
-/// front); lanes beyond `q.len()` (and beyond the batch) hold `(0, 1)`. `scale` is ½ for
+/// front); lanes beyond `q.len()` (and beyond the batch) hold sine 0, cosine 1. `scale` is ½ for
 /// dual-quaternion half angles, 1 for matrices.
 ///
 /// ```
-/// let (s, c) = dq_core::sin_cos_batch(&[0.2, -1.0, 3.0], 0.5);
-/// assert!((s[1] - (-0.5f64).sin()).abs() < 1e-16 && (c[2] - 1.5f64.cos()).abs() < 1e-16);
-/// assert_eq!((s[5], c[5]), (0.0, 1.0));
+/// let a = dq_core::fast::sin_cos_batch(&[0.2, -1.0, 3.0], 0.5);
+/// assert!((a.sin[1] - (-0.5f64).sin()).abs() < 1e-16 && (a.cos[2] - 1.5f64.cos()).abs() < 1e-16);
+/// assert_eq!(a.at(5), dq_core::SinCos::ZERO);
 /// ```
 #[inline(always)]
 #[must_use]
-pub fn sin_cos_batch(q: &[f64], scale: f64) -> ([f64; SIN_COS_BATCH], [f64; SIN_COS_BATCH]) {
+pub fn sin_cos_batch(q: &[f64], scale: f64) -> SinCos<[f64; SIN_COS_BATCH]> {
     let mut x = [0.0; SIN_COS_BATCH];
     for (xi, &qi) in x.iter_mut().zip(q) {
         *xi = scale * qi;
@@ -119,20 +123,20 @@ pub fn sin_cos_batch(q: &[f64], scale: f64) -> ([f64; SIN_COS_BATCH], [f64; SIN_
         ss.copy_from_slice(&sv.to_array());
         cs.copy_from_slice(&cv.to_array());
     }
-    (s, c)
+    SinCos { sin: s, cos: c }
 }
 
-/// `(sin(scale·q[i]), cos(scale·q[i]))` for a fixed number of angles: [`sin_cos_batch`]
+/// The sine and cosine of `scale·q[i]` for a fixed number of angles: [`sin_cos_batch`]
 /// with the loop unrolled at compile time and each pair of lanes loaded straight from `q`.
 ///
 /// ```
-/// let (s, c) = dq_core::sin_cos_array(&[0.2, -1.0, 3.0], 0.5);
-/// assert_eq!((s[1], c[1]), dq_core::sin_cos(-0.5));
-/// assert!((c[2] - 1.5f64.cos()).abs() < 1e-16);
+/// let a = dq_core::fast::sin_cos_array(&[0.2, -1.0, 3.0], 0.5);
+/// assert_eq!(a.at(1), dq_core::fast::sin_cos(-0.5));
+/// assert!((a.cos[2] - 1.5f64.cos()).abs() < 1e-16);
 /// ```
 #[inline(always)]
 #[must_use]
-pub fn sin_cos_array<const N: usize>(q: &[f64; N], scale: f64) -> ([f64; N], [f64; N]) {
+pub fn sin_cos_array<const N: usize>(q: &[f64; N], scale: f64) -> SinCos<[f64; N]> {
     use wide::f64x2;
     let mut s = [0.0; N];
     let mut c = [1.0; N];
@@ -156,7 +160,7 @@ pub fn sin_cos_array<const N: usize>(q: &[f64; N], scale: f64) -> ([f64; N], [f6
             (*si, *ci) = (scale * qi).sin_cos();
         }
     }
-    (s, c)
+    SinCos { sin: s, cos: c }
 }
 
 /// [`sin_cos_fast`] on two lanes: the same reduction and kernel, the quadrant
@@ -201,13 +205,13 @@ fn sin_cos_x2(x: wide::f64x2) -> (wide::f64x2, wide::f64x2) {
 /// The rare path of [`sin_cos_batch`]: the standard library, lane by lane.
 #[cold]
 #[inline(never)]
-fn sin_cos_batch_std(x: &[f64; SIN_COS_BATCH]) -> ([f64; SIN_COS_BATCH], [f64; SIN_COS_BATCH]) {
+fn sin_cos_batch_std(x: &[f64; SIN_COS_BATCH]) -> SinCos<[f64; SIN_COS_BATCH]> {
     let mut s = [0.0; SIN_COS_BATCH];
     let mut c = [1.0; SIN_COS_BATCH];
     for ((xi, si), ci) in x.iter().zip(&mut s).zip(&mut c) {
         (*si, *ci) = xi.sin_cos();
     }
-    (s, c)
+    SinCos { sin: s, cos: c }
 }
 
 /// `(sin x, cos x)` for |x| ≤ `FAST_LIMIT`, without branches: round-to-nearest by adding and
@@ -239,56 +243,23 @@ const ROUNDING_MAGIC: f64 = 6_755_399_441_055_744.0;
 /// `x` rounded to the nearest integer, for |x| < 2⁵¹. On baseline x86-64 (no SSE4.1)
 /// `f64::round` is a call into libm; this is two additions.
 ///
-/// ```
-/// assert_eq!(dq_core::round_small(2.5), 2.0);
-/// assert_eq!(dq_core::round_small(-1.7), -2.0);
-/// ```
 #[inline(always)]
 #[must_use]
-pub fn round_small(x: f64) -> f64 {
+pub(crate) fn round_small(x: f64) -> f64 {
     (x + ROUNDING_MAGIC) - ROUNDING_MAGIC
 }
 
-/// Wraps an angle into (−π, π].
-///
-/// ```
-/// use dq_core::wrap_angle;
-/// use std::f64::consts::PI;
-/// assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
-/// assert_eq!(wrap_angle(-PI), PI);
-/// assert_eq!(wrap_angle(1e300).abs() <= PI, true);
-/// ```
-#[inline]
-#[must_use]
-pub fn wrap_angle(angle: f64) -> f64 {
-    use core::f64::consts::{PI, TAU};
-    let turns = angle * (1.0 / TAU);
-    let whole = if turns.abs() < 1e15 {
-        round_small(turns)
-    } else {
-        turns.round()
-    };
-    let wrapped = angle - TAU * whole;
-    if wrapped <= -PI {
-        wrapped + TAU
-    } else if wrapped > PI {
-        wrapped - TAU
-    } else {
-        wrapped
-    }
-}
-
-/// [`wrap_angle`] of two angles in one pass of two-lane arithmetic, bit for bit the same.
+/// [`wrap_angle`](crate::wrap_angle) of two angles in one pass of two-lane arithmetic, bit for bit the same.
 /// The angles must be below 2⁵¹ turns in magnitude (any sum of a few joint angles is).
 ///
 /// ```
 /// use std::f64::consts::PI;
-/// let w = dq_core::wrap_angle_pair([3.0 * PI / 2.0, -PI]);
+/// let w = dq_core::fast::wrap_angle_lanes([3.0 * PI / 2.0, -PI]);
 /// assert_eq!(w, [dq_core::wrap_angle(3.0 * PI / 2.0), PI]);
 /// ```
 #[inline(always)]
 #[must_use]
-pub fn wrap_angle_pair(angles: [f64; 2]) -> [f64; 2] {
+pub fn wrap_angle_lanes(angles: [f64; 2]) -> [f64; 2] {
     use core::f64::consts::{PI, TAU};
     use wide::f64x2;
     let a = f64x2::new(angles);
@@ -304,6 +275,7 @@ pub fn wrap_angle_pair(angles: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::wrap_angle;
 
     fn ulps(a: f64, b: f64) -> f64 {
         let scale = b.abs().max(f64::MIN_POSITIVE);
@@ -316,7 +288,7 @@ mod tests {
         let n = 200_000;
         for i in 0..=n {
             let x = -40.0 + 80.0 * f64::from(i) / f64::from(n);
-            let (s, c) = sin_cos(x);
+            let SinCos { sin: s, cos: c } = sin_cos(x);
             let (se, ce) = x.sin_cos();
             worst_abs = worst_abs.max((s - se).abs()).max((c - ce).abs());
         }
@@ -329,7 +301,7 @@ mod tests {
         for &x in &[
             1e-300, 1e-20, 1e-8, 1e-3, 0.785, 0.786, 1.5707, 3.14159, -2.0, 6.283,
         ] {
-            let (s, c) = sin_cos(x);
+            let SinCos { sin: s, cos: c } = sin_cos(x);
             let (se, ce) = f64::sin_cos(x);
             assert!(ulps(s, se) <= 2.0, "sin({x}) off by {} ulp", ulps(s, se));
             assert!((c - ce).abs() <= 2.3e-16, "cos({x})");
@@ -339,11 +311,12 @@ mod tests {
     #[test]
     fn large_and_non_finite_arguments_fall_back() {
         for &x in &[1e6, -3e9, 1e300] {
-            assert_eq!(sin_cos(x), x.sin_cos());
+            let SinCos { sin, cos } = sin_cos(x);
+            assert_eq!((sin, cos), x.sin_cos());
         }
-        let (s, c) = sin_cos(f64::NAN);
+        let SinCos { sin: s, cos: c } = sin_cos(f64::NAN);
         assert!(s.is_nan() && c.is_nan());
-        let (s, c) = sin_cos(f64::INFINITY);
+        let SinCos { sin: s, cos: c } = sin_cos(f64::INFINITY);
         assert!(s.is_nan() && c.is_nan());
     }
 
@@ -351,7 +324,7 @@ mod tests {
     fn quadrants_match_std_on_every_multiple_of_a_quarter_turn() {
         for k in -9..=9 {
             let x = f64::from(k) * core::f64::consts::FRAC_PI_2 + 0.3;
-            let (s, c) = sin_cos(x);
+            let SinCos { sin: s, cos: c } = sin_cos(x);
             assert!(
                 (s - x.sin()).abs() < 3e-16 && (c - x.cos()).abs() < 3e-16,
                 "k = {k}"
@@ -378,7 +351,7 @@ mod tests {
             k * core::f64::consts::FRAC_PI_2 + [0.0, 1e-12, -0.3][i % 3]
         });
         for pair in angles.chunks_exact(2) {
-            let w = wrap_angle_pair([pair[0], pair[1]]);
+            let w = wrap_angle_lanes([pair[0], pair[1]]);
             for (w, a) in w.iter().zip(pair) {
                 assert_eq!(w.to_bits(), wrap_angle(*a).to_bits(), "wrap({a})");
             }
@@ -391,15 +364,21 @@ mod tests {
         for chunk in 0..10_000 {
             let q: [f64; SIN_COS_BATCH] =
                 core::array::from_fn(|i| -40.0 + 0.001 * f64::from(chunk * 8 + i as i32));
-            let (s, c) = sin_cos_batch(&q, 0.5);
+            let SinCos { sin: s, cos: c } = sin_cos_batch(&q, 0.5);
             for i in 0..SIN_COS_BATCH {
-                assert_eq!((s[i], c[i]), sin_cos(0.5 * q[i]));
+                assert_eq!(
+                    SinCos {
+                        sin: s[i],
+                        cos: c[i]
+                    },
+                    sin_cos(0.5 * q[i])
+                );
                 let (se, ce) = (0.5 * q[i]).sin_cos();
                 worst = worst.max((s[i] - se).abs()).max((c[i] - ce).abs());
             }
         }
         assert!(worst <= 2.3e-16, "worst {worst:e}");
-        let (s, c) = sin_cos_batch(&[1.0, f64::NAN, 1e7], 1.0);
+        let SinCos { sin: s, cos: c } = sin_cos_batch(&[1.0, f64::NAN, 1e7], 1.0);
         assert_eq!((s[0], c[0]), 1.0f64.sin_cos());
         assert!(s[1].is_nan() && c[1].is_nan());
         assert_eq!((s[2], c[2]), 1e7f64.sin_cos());
@@ -407,8 +386,8 @@ mod tests {
 
     #[test]
     fn exact_values() {
-        assert_eq!(sin_cos(0.0), (0.0, 1.0));
-        let (s, c) = sin_cos(core::f64::consts::FRAC_PI_2);
+        assert_eq!(sin_cos(0.0), SinCos { sin: 0.0, cos: 1.0 });
+        let SinCos { sin: s, cos: c } = sin_cos(core::f64::consts::FRAC_PI_2);
         assert!((s - 1.0).abs() < 1e-16 && c.abs() < 1e-16);
     }
 }

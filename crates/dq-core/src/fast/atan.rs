@@ -72,7 +72,7 @@ fn atan_ratio(num: f64, den: f64) -> f64 {
 /// the standard library, so signed zeros and infinities behave as there.
 ///
 /// ```
-/// let a = dq_core::atan2(1.0, -1.0);
+/// let a = dq_core::fast::atan2(1.0, -1.0);
 /// assert!((a - 3.0 * std::f64::consts::FRAC_PI_4).abs() < 1e-15);
 /// ```
 #[inline(always)]
@@ -101,9 +101,9 @@ fn atan2_finite(y: f64, x: f64) -> f64 {
 /// on aarch64): `out[i] = atan2(y[i], x[i])`, lane for lane the same result as [`atan2`].
 ///
 /// ```
-/// let a = dq_core::atan2_array(&[1.0, -2.0, 0.5], &[-1.0, 0.3, 0.0]);
+/// let a = dq_core::fast::atan2_array(&[1.0, -2.0, 0.5], &[-1.0, 0.3, 0.0]);
 /// for (got, (y, x)) in a.iter().zip([(1.0, -1.0), (-2.0, 0.3), (0.5, 0.0)]) {
-///     assert_eq!(*got, dq_core::atan2(y, x));
+///     assert_eq!(*got, dq_core::fast::atan2(y, x));
 /// }
 /// ```
 #[inline(always)]
@@ -112,7 +112,7 @@ pub fn atan2_array<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
     for ((o, y), x) in out.chunks_mut(2).zip(y.chunks(2)).zip(x.chunks(2)) {
         let pair = |v: &[f64]| [v[0], v.get(1).copied().unwrap_or(v[0])];
-        let a = atan2_pair(pair(y), pair(x));
+        let a = atan2_lanes(pair(y), pair(x));
         o.copy_from_slice(&a[..o.len()]);
     }
     out
@@ -124,12 +124,12 @@ pub fn atan2_array<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
 /// time, at the end.
 ///
 /// ```
-/// let a = dq_core::atan2_pair([1.0, -2.0], [-1.0, 0.0]);
-/// assert_eq!(a, [dq_core::atan2(1.0, -1.0), dq_core::atan2(-2.0, 0.0)]);
+/// let a = dq_core::fast::atan2_lanes([1.0, -2.0], [-1.0, 0.0]);
+/// assert_eq!(a, [dq_core::fast::atan2(1.0, -1.0), dq_core::fast::atan2(-2.0, 0.0)]);
 /// ```
 #[inline(always)]
 #[must_use]
-pub fn atan2_pair(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+pub fn atan2_lanes(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     use wide::f64x2;
     let (yv, xv) = (f64x2::new(y), f64x2::new(x));
     // Finite and not both zero (|x| + |y| is NaN, infinite or zero otherwise, and at worst
@@ -140,30 +140,30 @@ pub fn atan2_pair(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     if regular.all() {
         atan2_x2(yv, xv).to_array()
     } else {
-        atan2_pair_scalar(y, x)
+        atan2_lanes_scalar(y, x)
     }
 }
 
-/// [`atan2_pair`] without its test for zero or non-finite pairs: bit for bit the same for
+/// [`atan2_lanes`] without its test for zero or non-finite pairs: bit for bit the same for
 /// finite pairs that are not both zero; for any other pair the lane is unspecified (`(0, 0)`
 /// gives NaN). For callers whose pairs are regular by construction and who check the
 /// results (a sum of the angles is finite exactly when each is).
 ///
 /// ```
-/// let a = dq_core::atan2_pair_regular([1.0, -2.0], [-1.0, 0.0]);
-/// assert_eq!(a, dq_core::atan2_pair([1.0, -2.0], [-1.0, 0.0]));
-/// assert!(dq_core::atan2_pair_regular([0.0, 1.0], [0.0, 1.0])[0].is_nan());
+/// let a = dq_core::fast::atan2_lanes_regular([1.0, -2.0], [-1.0, 0.0]);
+/// assert_eq!(a, dq_core::fast::atan2_lanes([1.0, -2.0], [-1.0, 0.0]));
+/// assert!(dq_core::fast::atan2_lanes_regular([0.0, 1.0], [0.0, 1.0])[0].is_nan());
 /// ```
 #[inline(always)]
 #[must_use]
-pub fn atan2_pair_regular(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+pub fn atan2_lanes_regular(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     atan2_x2(wide::f64x2::new(y), wide::f64x2::new(x)).to_array()
 }
 
-/// The rare path of [`atan2_pair`] (a zero or non-finite pair), out of line.
+/// The rare path of [`atan2_lanes`] (a zero or non-finite pair), out of line.
 #[cold]
 #[inline(never)]
-fn atan2_pair_scalar(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
+fn atan2_lanes_scalar(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     [atan2(y[0], x[0]), atan2(y[1], x[1])]
 }
 
