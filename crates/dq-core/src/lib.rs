@@ -43,7 +43,7 @@ mod quaternion;
 mod quaternion_conversion;
 mod quaternion_log_exp;
 mod screw;
-mod sin_cos;
+mod sine_cosine;
 mod udq_conversion;
 mod unit_dual_quaternion;
 
@@ -54,5 +54,5 @@ pub use error::DqError;
 pub use nalgebra_interop::CONVERSION_TOLERANCE;
 pub use quaternion::Quaternion;
 pub use screw::Screw;
-pub use sin_cos::SinCos;
+pub use sine_cosine::SinCos;
 pub use unit_dual_quaternion::{PoseDistance, UnitDualQuaternion};
