@@ -163,8 +163,8 @@ fn batch_matches_one_by_one() {
 }
 
 fn pose_err(a: UnitDualQuaternion, b: UnitDualQuaternion) -> f64 {
-    let (t, r) = a.distance(b);
-    t.max(r)
+    let d = a.distance(b);
+    d.rotation.max(d.translation)
 }
 
 #[test]

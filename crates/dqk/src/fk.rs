@@ -66,7 +66,7 @@ impl FkTask {
     /// let answer: serde_json::Value = serde_json::from_slice(&out).unwrap();
     /// let coefficients: Vec<f64> = serde_json::from_value(answer["dual_quaternion"].clone()).unwrap();
     /// let back = dqk::pose::pose_from_dual_quaternion(coefficients.try_into().unwrap()).unwrap();
-    /// assert!(back.distance(task.pose()).1 < 1e-15);
+    /// assert!(back.distance(task.pose()).translation < 1e-15);
     /// ```
     #[must_use]
     pub fn with_dual_quaternion(mut self, on: bool) -> Self {

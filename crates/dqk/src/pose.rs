@@ -224,8 +224,7 @@ pub const DUAL_QUATERNION_TOLERANCE: f64 = QUATERNION_TOLERANCE;
 /// let [r, d] = [pose.real().to_array(), pose.dual().to_array()];
 /// let coefficients = [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]];
 /// let back = pose_from_dual_quaternion(coefficients).unwrap();
-/// let (angle, distance) = back.distance(pose);
-/// assert!(angle < 1e-15 && distance < 1e-15);
+/// assert!(back.distance(pose).within(1e-15, 1e-15));
 /// // r · d = 0.5: not a rigid transform.
 /// assert!(pose_from_dual_quaternion([1.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0]).is_err());
 /// ```

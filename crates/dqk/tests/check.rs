@@ -288,11 +288,11 @@ fn collision_free_nearest_is_the_nearest_free_solution() {
                     .unwrap_or_else(|e| panic!("{e}"))
                     .is_none()
             );
-            let (angle, distance) = chain
+            let d = chain
                 .fk(best)
                 .unwrap_or_else(|e| panic!("{e}"))
                 .distance(pose);
-            assert!(angle < 1e-9 && distance < 1e-9);
+            assert!(d.within(1e-9, 1e-9));
             // No free 2π variant within the limits is nearer the seed: with ±2π limits a
             // joint's nearest variant is always inside them; the elbow (±π) has only its
             // principal value.

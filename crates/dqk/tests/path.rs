@@ -277,8 +277,8 @@ fn a_non_ur_arm_follows_the_path_with_the_numerical_solver() {
         let reached = chain
             .fk(&numbers(&line["joints"]))
             .unwrap_or_else(|e| panic!("{e}"));
-        let (angle, distance) = reached.distance(target);
-        assert!(angle < 1e-9 && distance < 1e-9, "{angle} {distance}");
+        let d = reached.distance(target);
+        assert!(d.within(1e-9, 1e-9), "{d:?}");
     }
     // --urscript needs six joints.
     let script = dqk(

@@ -14,7 +14,8 @@
 
 use core::f64::consts::PI;
 
-use dq_core::{Quaternion, UnitDualQuaternion, atan2, sin_cos};
+use dq_core::fast::{atan2, sin_cos};
+use dq_core::{Quaternion, SinCos, UnitDualQuaternion};
 
 use crate::{
     Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry, wrap_angle,
@@ -196,7 +197,7 @@ pub(crate) fn solve_dh_at_theta1(
     let Some(terms) = PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) else {
         return IkSolutions::none(Unreachable::NonFinitePose);
     };
-    let (s1, c1) = sin_cos(theta1);
+    let SinCos { sin: s1, cos: c1 } = sin_cos(theta1);
     let k = c1 * terms.p05[0] + s1 * terms.p05[1];
     let mut out = IkSolutions::new();
     let mut closest_cos3 = f64::INFINITY;
@@ -350,7 +351,7 @@ impl PoseTerms {
             let theta5 = wrist.as_f64() * beta;
             let theta6 = wrap_angle(theta6 + flip);
             let theta234 = theta234 + flip;
-            let (s6, c6) = sin_cos(theta6);
+            let SinCos { sin: s6, cos: c6 } = sin_cos(theta6);
             // Joint-5 axis z4 = −s6·x6 − c6·y6; frame-4 origin p04 = p05 − d5·z4.
             let p04 = [
                 p05[0] + d5 * (s6 * n[0] + c6 * o[0]),

@@ -189,16 +189,17 @@ impl UrGeometry {
     /// // With θ3 → −θ3 it is the other elbow solution for the same wrist-1 centre.
     /// let m = g.with_elbow(&q, -0.8);
     /// let solver = UrSolver::new(g).unwrap();
-    /// let (angle, distance) = solver.fk(&q).distance(solver.fk(&m));
-    /// assert!(angle < 1e-12 && distance < 1e-12);
+    /// assert!(solver.fk(&q).distance(solver.fk(&m)).within(1e-12, 1e-12));
     /// ```
     #[must_use]
     pub fn with_elbow(&self, q: &[f64; 6], theta3: f64) -> [f64; 6] {
-        let (s2, c2) = dq_core::sin_cos(q[1]);
-        let (s23, c23) = dq_core::sin_cos(q[1] + q[2]);
+        use dq_core::SinCos;
+        use dq_core::fast::{atan2, sin_cos};
+        let SinCos { sin: s2, cos: c2 } = sin_cos(q[1]);
+        let SinCos { sin: s23, cos: c23 } = sin_cos(q[1] + q[2]);
         let (x, y) = (self.a2 * c2 + self.a3 * c23, self.a2 * s2 + self.a3 * s23);
-        let (s3, c3) = dq_core::sin_cos(theta3);
-        let theta2 = dq_core::atan2(y, x) - dq_core::atan2(self.a3 * s3, self.a2 + self.a3 * c3);
+        let SinCos { sin: s3, cos: c3 } = sin_cos(theta3);
+        let theta2 = atan2(y, x) - atan2(self.a3 * s3, self.a2 + self.a3 * c3);
         let theta4 = q[1] + q[2] + q[3] - theta2 - theta3;
         [q[0], theta2, theta3, theta4, q[4], q[5]].map(crate::wrap_angle)
     }

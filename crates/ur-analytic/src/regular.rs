@@ -8,7 +8,7 @@
 //! Here the same equations are written for lanes: the two shoulder roots side by side in
 //! two-lane vectors (`wide`), every sine and cosine carried algebraically, and only the
 //! twenty angles of the answer (θ1, θ5, θ6 and θ2+θ3+θ4 per shoulder, |θ3| per shoulder and
-//! wrist, θ2 per branch) turned into angles, two at a time ([`dq_core::atan2_pair_regular`], checked once at the
+//! wrist, θ2 per branch) turned into angles, two at a time ([`dq_core::fast::atan2_lanes_regular`], checked once at the
 //! end). No
 //! angle is turned back into a sine and cosine: θ6 comes from the half-angle terms as a
 //! difference of two angles, whose sine and cosine are products of theirs. Values stay in
@@ -17,7 +17,7 @@
 
 use core::f64::consts::PI;
 
-use dq_core::{atan2_pair_regular, wrap_angle_pair};
+use dq_core::fast::{atan2_lanes_regular, wrap_angle_lanes};
 use wide::f64x2;
 
 use crate::closed_form::{PoseTerms, WRIST_SINGULAR};
@@ -53,7 +53,7 @@ const fn elbow_pairs(wrist: usize) -> usize {
 fn atan2_pairs_over_y(y: &mut [f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> f64x2 {
     let mut check = splat(0.0);
     for (y, x) in y.iter_mut().zip(x) {
-        *y = f64x2::new(atan2_pair_regular(y.to_array(), x.to_array()));
+        *y = f64x2::new(atan2_lanes_regular(y.to_array(), x.to_array()));
         check += *y;
     }
     check
@@ -62,7 +62,7 @@ fn atan2_pairs_over_y(y: &mut [f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) ->
 /// [`dq_core::wrap_angle`] lane by lane.
 #[inline(always)]
 fn wrap(a: f64x2) -> f64x2 {
-    f64x2::new(wrap_angle_pair(a.to_array()))
+    f64x2::new(wrap_angle_lanes(a.to_array()))
 }
 
 /// Writes all solutions of `terms`'s pose into the empty `out` and returns `true` when the
@@ -283,8 +283,8 @@ mod tests {
                     // Each reproduces the pose; the two agree to rounding, amplified near the
                     // elbow and wrist singularities (the Jacobian's determinant is
                     // proportional to sin θ3 · sin θ5).
-                    let (dt, dr) = solver.fk(&a.joints).distance(pose);
-                    assert!(dt.max(dr) < 1e-12, "{name} {q:?}: residual {dt:e} {dr:e}");
+                    let d = solver.fk(&a.joints).distance(pose);
+                    assert!(d.within(1e-12, 1e-12), "{name} {q:?}: residual {d:?}");
                     let conditioning = (a.joints[2].sin() * a.joints[4].sin()).abs();
                     let bound = 1e-12 + 1e-14 / conditioning;
                     for (x, y) in a.joints.iter().zip(b.joints) {

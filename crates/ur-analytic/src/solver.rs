@@ -573,8 +573,8 @@ fn weighted_distance(a: &[f64; 6], b: &[f64; 6], w: &[f64; 6]) -> f64 {
 
 /// The larger of the translation error and the rotation angle between two poses.
 pub(crate) fn residual(a: &UnitDualQuaternion, b: &UnitDualQuaternion) -> f64 {
-    let (angle, distance) = a.distance(*b);
-    angle.max(distance)
+    let d = a.distance(*b);
+    d.rotation.max(d.translation)
 }
 
 /// FK of a six-joint chain from a fixed-size vector (the length always matches).

@@ -116,8 +116,8 @@ fn round_trip(chain: &Chain, solver: &UrSolver, samples: usize, seed: u64) -> (u
                 "residual {:e} at {q:?}",
                 s.residual
             );
-            let (angle, dist) = chain.fk(&s.joints).unwrap().distance(pose);
-            assert!(angle.max(dist) <= REFINED_RESIDUAL);
+            let d = chain.fk(&s.joints).unwrap().distance(pose);
+            assert!(d.within(REFINED_RESIDUAL, REFINED_RESIDUAL));
         }
         let gap = closest(&sols, &q).map_or(f64::INFINITY, |c| c.1);
         assert!(
@@ -190,8 +190,8 @@ fn calibrated_answers_always_reproduce_the_pose() {
         let pose = chain.fk(&q).unwrap();
         let sols = solver.solve(&pose);
         for s in &sols {
-            let (angle, dist) = chain.fk(&s.joints).unwrap().distance(pose);
-            assert!(angle.max(dist) <= REFINED_RESIDUAL, "{q:?}: {s:?}");
+            let d = chain.fk(&s.joints).unwrap().distance(pose);
+            assert!(d.within(REFINED_RESIDUAL, REFINED_RESIDUAL), "{q:?}: {s:?}");
         }
         if closest(&sols, &q).is_some_and(|c| c.1 < 1e-8) {
             recovered += 1;
