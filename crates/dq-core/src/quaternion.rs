@@ -405,7 +405,7 @@ pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 impl Mul for Quaternion {
     type Output = Self;
     /// The Hamilton product (16 multiplies). Each component sums its four products as two
-    /// pairs, so a chain of products waits on one multiply and two additions per step.
+    /// two-term sums, so a chain of products waits on one multiply and two additions per step.
     #[inline]
     fn mul(self, r: Self) -> Self {
         Self::new(

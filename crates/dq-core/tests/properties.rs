@@ -151,7 +151,7 @@ proptest! {
 
     /// Constant screw velocity: the motion over [τ, τ+Δ] is the same for every τ, it is the
     /// Δ-th power of the whole relative motion, and the path is the short one (turns ≤ π).
-    /// Several products and log/exp pairs: bound 5e-15 (seen 1.8e-15); angles 2e-15 (seen 6.7e-16).
+    /// Several products and log/exp round trips: bound 5e-15 (seen 1.8e-15); angles 2e-15 (seen 6.7e-16).
     #[test]
     fn sclerp_has_constant_screw_velocity(
         a in pose(), b in pose(), t1 in 0.0f64..0.8, t2 in 0.0f64..0.8, dt in 0.0f64..0.2

@@ -1,6 +1,6 @@
 //! A fast, accurate two-argument arctangent.
 //!
-//! A closed-form inverse-kinematics solve turns about twenty (sine, cosine) pairs into
+//! A closed-form inverse-kinematics solve turns about twenty sines and cosines into
 //! angles per pose; with the out-of-line libm `atan2` that alone would cost more than the
 //! rest of the solve.
 //! No well-kept crate offers an inlinable f64 `atan2` of full precision, so this is written
@@ -31,16 +31,16 @@ const AT: [f64; 11] = [
 ];
 
 /// `atan(t) - t` for |t| ≤ 7/16: `−t·z·P(z)` with `z = t²` and `P` the fdlibm polynomial,
-/// evaluated in Estrin's form (pairs of coefficients, then powers `z²`, `z⁴`, `z⁸`) for a
+/// evaluated in Estrin's form (two coefficients at a time, then powers `z²`, `z⁴`, `z⁸`) for a
 /// dependency chain about half as long as Horner's.
 #[inline(always)]
 fn atan_poly_tail(t: f64) -> f64 {
     let z = t * t;
     let (z2, z4) = (z * z, (z * z) * (z * z));
     let z8 = z4 * z4;
-    let pair = |k: usize| AT[k] + z * AT[k + 1];
-    let low = (pair(0) + z2 * pair(2)) + z4 * (pair(4) + z2 * pair(6));
-    let high = pair(8) + z2 * AT[10];
+    let linear = |k: usize| AT[k] + z * AT[k + 1];
+    let low = (linear(0) + z2 * linear(2)) + z4 * (linear(4) + z2 * linear(6));
+    let high = linear(8) + z2 * AT[10];
     -t * (z * (low + z8 * high))
 }
 
@@ -97,7 +97,7 @@ fn atan2_finite(y: f64, x: f64) -> f64 {
     a.copysign(y)
 }
 
-/// [`atan2`] of `N` pairs at once, two lanes at a time (`wide`: SSE2 on every x86-64, NEON
+/// [`atan2`] of `N` points at once, two lanes at a time (`wide`: SSE2 on every x86-64, NEON
 /// on aarch64): `out[i] = atan2(y[i], x[i])`, lane for lane the same result as [`atan2`].
 ///
 /// ```
@@ -111,14 +111,14 @@ fn atan2_finite(y: f64, x: f64) -> f64 {
 pub fn atan2_array<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
     let mut out = [0.0; N];
     for ((o, y), x) in out.chunks_mut(2).zip(y.chunks(2)).zip(x.chunks(2)) {
-        let pair = |v: &[f64]| [v[0], v.get(1).copied().unwrap_or(v[0])];
-        let a = atan2_lanes(pair(y), pair(x));
+        let lanes = |v: &[f64]| [v[0], v.get(1).copied().unwrap_or(v[0])];
+        let a = atan2_lanes(lanes(y), lanes(x));
         o.copy_from_slice(&a[..o.len()]);
     }
     out
 }
 
-/// [`atan2`] of two pairs in one pass of two-lane arithmetic: `[atan2(y[0], x[0]),
+/// [`atan2`] of two points in one pass of two-lane arithmetic: `[atan2(y[0], x[0]),
 /// atan2(y[1], x[1])]`, bit for bit as [`atan2`]. A closed-form inverse kinematics that
 /// carries its sines and cosines algebraically turns them into angles this way, two at a
 /// time, at the end.
@@ -133,7 +133,7 @@ pub fn atan2_lanes(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     use wide::f64x2;
     let (yv, xv) = (f64x2::new(y), f64x2::new(x));
     // Finite and not both zero (|x| + |y| is NaN, infinite or zero otherwise, and at worst
-    // overflows for huge finite pairs, which then take the exact path too), else the
+    // overflows for huge finite points, which then take the exact path too), else the
     // standard library.
     let size = xv.abs() + yv.abs();
     let regular = size.simd_le(f64x2::splat(f64::MAX)) & size.simd_gt(f64x2::splat(0.0));
@@ -144,9 +144,9 @@ pub fn atan2_lanes(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     }
 }
 
-/// [`atan2_lanes`] without its test for zero or non-finite pairs: bit for bit the same for
-/// finite pairs that are not both zero; for any other pair the lane is unspecified (`(0, 0)`
-/// gives NaN). For callers whose pairs are regular by construction and who check the
+/// [`atan2_lanes`] without its test for zero or non-finite points: bit for bit the same for
+/// finite points that are not both zero; for any other point the lane is unspecified
+/// (`(0, 0)` gives NaN). For callers whose points are regular by construction and who check the
 /// results (a sum of the angles is finite exactly when each is).
 ///
 /// ```
@@ -160,7 +160,7 @@ pub fn atan2_lanes_regular(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
     atan2_x2(wide::f64x2::new(y), wide::f64x2::new(x)).to_array()
 }
 
-/// The rare path of [`atan2_lanes`] (a zero or non-finite pair), out of line.
+/// The rare path of [`atan2_lanes`] (a zero or non-finite point), out of line.
 #[cold]
 #[inline(never)]
 fn atan2_lanes_scalar(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
@@ -168,7 +168,7 @@ fn atan2_lanes_scalar(y: [f64; 2], x: [f64; 2]) -> [f64; 2] {
 }
 
 /// [`atan2_finite`] on two lanes (finite, not both zero), its branches as lane arithmetic: the
-/// ordered pair by `min`/`max`, and each "`c − v` where the mask is set, else `v`" as `(mask & c) ± v`, which
+/// ordered operands by `min`/`max`, and each "`c − v` where the mask is set, else `v`" as `(mask & c) ± v`, which
 /// rounds exactly as the scalar form does.
 #[inline(always)]
 fn atan2_x2(y: wide::f64x2, x: wide::f64x2) -> wide::f64x2 {
@@ -187,9 +187,9 @@ fn atan2_x2(y: wide::f64x2, x: wide::f64x2) -> wide::f64x2 {
     let (z2, z4) = (z * z, (z * z) * (z * z));
     let z8 = z4 * z4;
     let c = AT.map(splat);
-    let pair = |k: usize| c[k] + z * c[k + 1];
-    let low = (pair(0) + z2 * pair(2)) + z4 * (pair(4) + z2 * pair(6));
-    let high = pair(8) + z2 * c[10];
+    let linear = |k: usize| c[k] + z * c[k + 1];
+    let low = (linear(0) + z2 * linear(2)) + z4 * (linear(4) + z2 * linear(6));
+    let high = linear(8) + z2 * c[10];
     let tail = -u * (z * (low + z8 * high));
     let a = hi + ((tail + lo) + u);
     let a = (swap & splat(FRAC_PI_2)) + (a ^ (swap & sign));

@@ -1,10 +1,10 @@
 //! Fast, accurate `sin`/`cos`, of one angle or of a joint vector two lanes at a time, and
 //! angle wrapping two lanes at a time.
 //!
-//! Forward kinematics needs one sine/cosine pair per joint, and a libm `sin_cos` call costs
+//! Forward kinematics needs one sine and cosine per joint, and a libm `sin_cos` call costs
 //! about as much as the whole rest of a six-joint product. The standard library offers no
 //! inlinable f64 `sin_cos` and the `libm` crate is a port of the same out-of-line routines,
-//! so this module writes the pair by hand: Cody–Waite reduction by π/2 and the minimax
+//! so this module writes them by hand: Cody–Waite reduction by π/2 and the minimax
 //! polynomials of fdlibm's `__kernel_sin` / `__kernel_cos` (coefficients published by Sun
 //! Microsystems with fdlibm, freely usable). The result is within about one unit in the
 //! last place of the correctly rounded value for |x| ≤ 1e5; larger or non-finite arguments
@@ -43,7 +43,7 @@ const C5: f64 = 2.087_572_321_298_174_827_90e-9;
 const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
 /// Sine and cosine of `r` for |r| ≤ π/4. The polynomials in `z = r²` are evaluated in
-/// Estrin's form (`z`, `z²` and the pairs of coefficients side by side) rather than Horner's:
+/// Estrin's form (`z`, `z²` and two coefficients at a time side by side) rather than Horner's:
 /// the same terms, a dependency chain half as long.
 #[inline(always)]
 fn kernel(r: f64) -> (f64, f64) {
@@ -108,16 +108,16 @@ pub fn sin_cos_batch(q: &[f64], scale: f64) -> SinCos<[f64; SIN_COS_BATCH]> {
         return sin_cos_batch_std(&x);
     }
     // Two lanes at a time with `wide` (SSE2 on every x86-64, NEON on aarch64), and only as
-    // many pairs as there are angles: the compiler does not vectorise the scalar lane code
-    // by itself.
+    // many two-lane vectors as there are angles: the compiler does not vectorise the scalar
+    // lane code by itself.
     let mut s = [0.0; SIN_COS_BATCH];
     let mut c = [1.0; SIN_COS_BATCH];
-    let pairs = q.len().min(SIN_COS_BATCH).div_ceil(2);
+    let vectors = q.len().min(SIN_COS_BATCH).div_ceil(2);
     for ((xs, ss), cs) in x
         .chunks_exact(2)
         .zip(s.chunks_exact_mut(2))
         .zip(c.chunks_exact_mut(2))
-        .take(pairs)
+        .take(vectors)
     {
         let (sv, cv) = sin_cos_x2(wide::f64x2::new([xs[0], xs[1]]));
         ss.copy_from_slice(&sv.to_array());
@@ -127,7 +127,7 @@ pub fn sin_cos_batch(q: &[f64], scale: f64) -> SinCos<[f64; SIN_COS_BATCH]> {
 }
 
 /// The sine and cosine of `scale·q[i]` for a fixed number of angles: [`sin_cos_batch`]
-/// with the loop unrolled at compile time and each pair of lanes loaded straight from `q`.
+/// with the loop unrolled at compile time and each two lanes loaded straight from `q`.
 ///
 /// ```
 /// let a = dq_core::fast::sin_cos_array(&[0.2, -1.0, 3.0], 0.5);
@@ -350,9 +350,9 @@ mod tests {
             let k = i as f64 - 20.0;
             k * core::f64::consts::FRAC_PI_2 + [0.0, 1e-12, -0.3][i % 3]
         });
-        for pair in angles.chunks_exact(2) {
-            let w = wrap_angle_lanes([pair[0], pair[1]]);
-            for (w, a) in w.iter().zip(pair) {
+        for two in angles.chunks_exact(2) {
+            let w = wrap_angle_lanes([two[0], two[1]]);
+            for (w, a) in w.iter().zip(two) {
                 assert_eq!(w.to_bits(), wrap_angle(*a).to_bits(), "wrap({a})");
             }
         }
