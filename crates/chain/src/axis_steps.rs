@@ -1,4 +1,4 @@
-//! The tip product of chains whose carried steps ([`crate::steps::carried_rotation_steps`])
+//! The tip product of chains whose carried steps ([`crate::carried::carried_rotation_steps`])
 //! are all coordinate-axis translations followed by coordinate-axis revolute joints — every
 //! DH table and every UR URDF.
 //!
@@ -12,7 +12,8 @@ use dq_core::fast::{SIN_COS_BATCH, sin_cos_array, sin_cos_batch};
 use dq_core::{Quaternion, SinCos, UnitDualQuaternion};
 use wide::f64x2;
 
-use crate::steps::{Axis, DqConstant};
+use crate::axes::{Axis, AxisKind};
+use crate::dq_steps::{DqConstant, DqJointStep, DqRotation};
 
 /// One carried step: `Trans(v) · R(sign · axis, q)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,6 +37,55 @@ pub(crate) enum AxisTip {
     },
     /// Any other constant, applied to the product.
     Constant(DqConstant),
+}
+
+impl AxisStep {
+    /// A dual-quaternion joint step as plain coordinate-axis data, if it is one: a revolute
+    /// joint about a coordinate axis behind an origin that only translates (or is the
+    /// identity).
+    pub(crate) fn of(step: &DqJointStep) -> Option<Self> {
+        let (turn, sign) = match step.axis {
+            _ if step.prismatic => return None,
+            AxisKind::X(sign) => (Axis::X, sign),
+            AxisKind::Y(sign) => (Axis::Y, sign),
+            AxisKind::Z(sign) => (Axis::Z, sign),
+            AxisKind::General(_) => return None,
+        };
+        if step.origin.rotation != DqRotation::Identity {
+            return None;
+        }
+        Some(Self {
+            shift: step.origin.translation.half_vector(),
+            turn,
+            sign,
+        })
+    }
+}
+
+impl AxisTip {
+    /// The constant after the last joint: as lane data when it rotates about a coordinate
+    /// axis (or not at all), else as itself.
+    pub(crate) fn of(constant: &DqConstant) -> Self {
+        let h = core::f64::consts::FRAC_1_SQRT_2;
+        let turn = match constant.rotation {
+            DqRotation::Identity => None,
+            DqRotation::Quarter(axis, negative) => Some((
+                axis,
+                SinCos {
+                    sin: if negative { -h } else { h },
+                    cos: h,
+                },
+            )),
+            DqRotation::X(half) => Some((Axis::X, half)),
+            DqRotation::Y(half) => Some((Axis::Y, half)),
+            DqRotation::Z(half) => Some((Axis::Z, half)),
+            DqRotation::General(_) => return Self::Constant(*constant),
+        };
+        Self::Lanes {
+            shift: constant.translation.half_vector(),
+            turn,
+        }
+    }
 }
 
 /// A dual quaternion as four two-lane vectors: `(w, x)` and `(y, z)` of its real part, then

@@ -2,8 +2,8 @@
 
 use dq_core::{Quaternion, UnitDualQuaternion};
 
+use crate::matrix_steps::Iso;
 use crate::model::{Builder, JointSpec};
-use crate::steps::Iso;
 use crate::{Chain, ChainError, JointKind, JointLimits};
 
 /// Which Denavit–Hartenberg convention a table uses.

@@ -5,7 +5,7 @@ use dq_core::{SinCos, UnitDualQuaternion};
 use nalgebra::Matrix4;
 
 use crate::axis_steps::axis_product;
-use crate::steps::Iso;
+use crate::matrix_steps::Iso;
 use crate::{Chain, ChainError};
 
 /// Calls `visit(index, step, q, sin_cos)` for each joint in order, with the sine and

@@ -30,15 +30,18 @@
 //! assert!((m[(1, 3)] - p[1]).abs() < 1e-15 && (m[(2, 3)] - p[2]).abs() < 1e-15);
 //! ```
 
+mod axes;
 mod axis_steps;
+mod carried;
 mod dh;
+mod dq_steps;
 mod error;
 mod fk;
 mod jacobian;
 mod locked;
+mod matrix_steps;
 mod model;
 mod numeric_ik;
-mod steps;
 mod urdf;
 
 pub use dh::{DhConvention, DhJoint};

@@ -5,8 +5,8 @@
 
 use dq_core::{Quaternion, UnitDualQuaternion};
 
+use crate::matrix_steps::Iso;
 use crate::model::{Builder, Joint, JointSpec};
-use crate::steps::Iso;
 use crate::{Chain, ChainError};
 
 /// A joint held at a value by [`Chain::with_locked_joints`]: it is no longer one of the
@@ -70,7 +70,7 @@ impl LockedJoint {
 }
 
 impl Joint {
-    /// The joint's motion at `value`, as a unit dual quaternion and as a matrix pair (each
+    /// The joint's motion at `value`, as a unit dual quaternion and as a matrix with a translation (each
     /// built on its own, as the chain's two representations are).
     fn motion_at(&self, value: f64) -> (UnitDualQuaternion, Iso) {
         let a = self.axis;

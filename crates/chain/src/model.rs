@@ -2,8 +2,11 @@
 
 use dq_core::UnitDualQuaternion;
 
+use crate::axes::AxisKind;
 use crate::axis_steps::{AxisStep, AxisTip};
-use crate::steps::{AxisKind, DqConstant, DqJointStep, Iso, MatrixConstant, MatrixJointStep};
+use crate::carried::carried_rotation_steps;
+use crate::dq_steps::{DqConstant, DqJointStep};
+use crate::matrix_steps::{Iso, MatrixConstant, MatrixJointStep};
 
 /// The type of a moving joint.
 ///
@@ -277,7 +280,7 @@ pub struct Chain {
     pub(crate) tip_offset_matrix: Iso,
     pub(crate) dq_steps: Vec<DqJointStep>,
     /// The tip pose's steps with the coordinate-axis rotations carried to the end
-    /// ([`crate::steps::carried_rotation_steps`]).
+    /// ([`crate::carried::carried_rotation_steps`]).
     pub(crate) dq_tip_steps: Vec<DqJointStep>,
     pub(crate) dq_tip_carried: DqConstant,
     /// `dq_tip_steps` and `dq_tip_carried` as coordinate-axis data, when every one of them
@@ -321,15 +324,14 @@ impl Chain {
             .iter()
             .map(|j| (j.origin, j.axis, !j.kind.is_rotational()))
             .collect();
-        let (dq_tip_steps, carried_tip) =
-            crate::steps::carried_rotation_steps(&motions, tip_offset);
+        let (dq_tip_steps, carried_tip) = carried_rotation_steps(&motions, tip_offset);
         let dq_tip_carried = DqConstant::of(carried_tip);
         let dq_tip_axis_steps = dq_tip_steps
             .iter()
-            .map(DqJointStep::as_axis_step)
+            .map(AxisStep::of)
             .collect::<Option<Vec<_>>>()
             .filter(|steps| !steps.is_empty())
-            .map(|steps| (steps, dq_tip_carried.as_axis_tip()));
+            .map(|steps| (steps, AxisTip::of(&dq_tip_carried)));
         let matrix_steps = joints
             .iter()
             .map(|j| MatrixJointStep {
@@ -558,7 +560,8 @@ impl Builder {
         self.acc_matrix = Iso::IDENTITY;
     }
 
-    /// Records the current frame as the link `name`; returns its offset pair.
+    /// Records the current frame as the link `name`; returns its place (joints before, and
+    /// the offset as dual quaternion and matrix).
     pub(crate) fn link(&mut self, name: &str) -> (usize, UnitDualQuaternion, Iso) {
         let at = (self.joints.len(), self.acc, self.acc_matrix);
         self.links

@@ -6,8 +6,9 @@ use std::path::Path;
 use urdf_rs::{JointType, Robot};
 
 use crate::dh::check_limits;
+use crate::dq_steps::dq_from_xyz_rpy;
+use crate::matrix_steps::Iso;
 use crate::model::{Builder, JointSpec};
-use crate::steps::{Iso, dq_from_xyz_rpy};
 use crate::{Chain, ChainError, JointKind, JointLimits};
 
 /// Axes shorter than this are treated as zero.
@@ -188,7 +189,8 @@ impl<'a> Tree<'a> {
     }
 }
 
-/// A joint's origin, validated, as a dual quaternion and (independently) a matrix pair.
+/// A joint's origin, validated, as a dual quaternion and (independently) as a matrix with a
+/// translation.
 fn origin_of(joint: &urdf_rs::Joint) -> Result<(dq_core::UnitDualQuaternion, Iso), ChainError> {
     let (xyz, rpy) = (joint.origin.xyz.0, joint.origin.rpy.0);
     if !xyz.iter().chain(rpy.iter()).all(|v| v.is_finite()) {
@@ -351,14 +353,15 @@ impl Chain {
         let up_len = up.iter().position(|&l| l == common).unwrap_or(0);
 
         let mut b = Builder::new();
-        // Per path link: (joints before, offset pair), for hanging fixed links off it.
+        // Per path link: (joints before, offset as dual quaternion and matrix), for hanging
+        // fixed links off it.
         let mut on_path: Vec<(usize, usize, dq_core::UnitDualQuaternion, Iso)> = Vec::new();
         let (n, dq, m) = b.link(tree.link_name(base));
         on_path.push((base, n, dq, m));
         let mut used_joints = HashSet::new();
         // Upward: from each link to its parent, through the parent joint inverted.
-        for pair in up.get(..=up_len).unwrap_or(&[]).windows(2) {
-            let (child, parent) = (pair[0], pair[1]);
+        for step in up.get(..=up_len).unwrap_or(&[]).windows(2) {
+            let (child, parent) = (step[0], step[1]);
             let Some(j) = tree.parent_joint.get(child).copied().flatten() else {
                 break;
             };
