@@ -1,7 +1,7 @@
 //! Solve rate and time of the generic numerical IK ([`chain::NumericIk`]) on the UR5.
 //!
 //! Targets are `fk(q)` for 10,000 joint vectors drawn uniformly from `[−π, π]⁶`
-//! ([`chain::SplitMix64`], seed 1); every solve starts from the zero vector with the
+//! (`rand_pcg::Pcg64`, seed 1); every solve starts from the zero vector with the
 //! default settings (tolerance 1e-10 m / 1e-10 rad, restart seed 0), and every answer the
 //! solver calls converged is re-checked with a fresh FK. Run in release:
 //!
@@ -12,7 +12,9 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::time::Instant;
 
-use chain::{Chain, DhConvention, DhJoint, NumericIk, SplitMix64};
+use chain::{Chain, DhConvention, DhJoint, NumericIk};
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let count: usize = match std::env::args().nth(1) {
@@ -30,10 +32,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             DhJoint::revolute(0.0823, 0.0, 0.0, 0.0),
         ],
     )?;
-    let mut rng = SplitMix64::new(1);
+    let mut rng = Pcg64::seed_from_u64(1);
     let targets = (0..count)
         .map(|_| {
-            let q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-PI, PI));
+            let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-PI..PI));
             ur5.fk(&q)
         })
         .collect::<Result<Vec<_>, _>>()?;

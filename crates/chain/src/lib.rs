@@ -48,4 +48,4 @@ pub use dh::{DhConvention, DhJoint};
 pub use error::ChainError;
 pub use locked::LockedJoint;
 pub use model::{Chain, Joint, JointKind, JointLimits, Link};
-pub use numeric_ik::{NUMERIC_IK_MAX_DOF, NumericIk, NumericIkReport, SplitMix64};
+pub use numeric_ik::{NUMERIC_IK_MAX_DOF, NumericIk, NumericIkReport};

@@ -8,6 +8,8 @@ use core::f64::consts::PI;
 
 use dq_core::{UnitDualQuaternion, wrap_angle};
 use nalgebra::{Matrix6, Vector6};
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
 
 use crate::{Chain, ChainError, JointKind};
 
@@ -45,73 +47,6 @@ const KICK_FRACTION: f64 = 0.02;
 /// Range of random seeds for a joint without (finite) limits: revolute joints draw from
 /// `[−π, π]`, prismatic ones from `[−UNBOUNDED_PRISMATIC_RANGE, +…]` metres.
 const UNBOUNDED_PRISMATIC_RANGE: f64 = 1.0;
-
-/// A small, fast, deterministic pseudo-random generator (SplitMix64): the same seed gives
-/// the same sequence on every platform. [`NumericIk`] draws its restart seeds from it;
-/// tests and benchmarks use it to draw reproducible joint vectors.
-///
-/// ```
-/// use chain::SplitMix64;
-/// let mut a = SplitMix64::new(7);
-/// let mut b = SplitMix64::new(7);
-/// assert_eq!(a.next_u64(), b.next_u64());
-/// let x = a.uniform(-1.0, 1.0);
-/// assert!((-1.0..1.0).contains(&x));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct SplitMix64 {
-    state: u64,
-}
-
-impl SplitMix64 {
-    /// A generator started from `seed`.
-    ///
-    /// ```
-    /// let mut rng = chain::SplitMix64::new(0);
-    /// assert_ne!(rng.next_u64(), rng.next_u64());
-    /// ```
-    #[must_use]
-    pub fn new(seed: u64) -> Self {
-        Self { state: seed }
-    }
-
-    /// The next 64 random bits.
-    ///
-    /// ```
-    /// let mut rng = chain::SplitMix64::new(1);
-    /// let _bits: u64 = rng.next_u64();
-    /// ```
-    #[inline]
-    pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// A uniform number in `[0, 1)` (53 random bits).
-    ///
-    /// ```
-    /// let x = chain::SplitMix64::new(2).next_f64();
-    /// assert!((0.0..1.0).contains(&x));
-    /// ```
-    #[inline]
-    pub fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// A uniform number in `[lower, upper)`.
-    ///
-    /// ```
-    /// let x = chain::SplitMix64::new(3).uniform(2.0, 3.0);
-    /// assert!((2.0..3.0).contains(&x));
-    /// ```
-    #[inline]
-    pub fn uniform(&mut self, lower: f64, upper: f64) -> f64 {
-        lower + (upper - lower) * self.next_f64()
-    }
-}
 
 /// Settings of the generic numerical IK solver, which works on any chain (the fallback
 /// when an arm has no closed form). Build with `NumericIk::default()` and override fields
@@ -157,8 +92,9 @@ pub struct NumericIk {
     /// Attempts after the first one (which starts from the caller's `initial` vector),
     /// each from a pseudo-random joint vector within the limits. Default 50.
     pub max_restarts: usize,
-    /// Seed of the restart generator ([`SplitMix64`]): same settings, chain, target and
-    /// initial vector ⇒ the same answer. Default 0.
+    /// Seed of the restart generator (`rand_pcg::Pcg64::seed_from_u64(seed)`, the same
+    /// sequence on every platform): same settings, chain, target and initial vector ⇒ the
+    /// same answer. Default 0.
     pub seed: u64,
     /// Initial damping `λ` of every attempt (added to the diagonal of the 6×6 system, in
     /// m² ≈ rad² units). Default `1e-3`.
@@ -285,6 +221,14 @@ impl Scratch {
     }
 }
 
+/// A uniform number in `[lower, upper)`, scaled by hand rather than with `random_range`,
+/// which refuses an empty range (a joint whose limits are equal, a zero kick).
+#[inline]
+fn uniform(rng: &mut Pcg64, lower: f64, upper: f64) -> f64 {
+    let unit: f64 = rng.random();
+    lower + (upper - lower) * unit
+}
+
 /// `x` clamped into the joint's limits (unchanged without limits).
 #[inline]
 fn clamp_to_limits(chain: &Chain, i: usize, x: f64) -> f64 {
@@ -349,7 +293,7 @@ impl NumericIk {
             }
         }
         let mut scratch = Scratch::new();
-        let mut rng = SplitMix64::new(self.seed);
+        let mut rng = Pcg64::seed_from_u64(self.seed);
         let mut best_cost = f64::INFINITY;
         let mut iterations = 0;
         let mut restarts = 0;
@@ -371,7 +315,7 @@ impl NumericIk {
                 for (i, (slot, &best)) in q.iter_mut().zip(out.iter()).enumerate() {
                     let (lower, upper) = Self::seed_range(chain, i);
                     let kick = KICK_FRACTION * (upper - lower);
-                    *slot = clamp_to_limits(chain, i, best + rng.uniform(-kick, kick));
+                    *slot = clamp_to_limits(chain, i, best + uniform(&mut rng, -kick, kick));
                 }
             } else {
                 for (i, slot) in q.iter_mut().enumerate() {
@@ -443,9 +387,9 @@ impl NumericIk {
         clamp_to_limits(chain, i, 0.5 * (lower + upper))
     }
 
-    fn random_in_range(chain: &Chain, i: usize, rng: &mut SplitMix64) -> f64 {
+    fn random_in_range(chain: &Chain, i: usize, rng: &mut Pcg64) -> f64 {
         let (lower, upper) = Self::seed_range(chain, i);
-        clamp_to_limits(chain, i, rng.uniform(lower, upper))
+        clamp_to_limits(chain, i, uniform(rng, lower, upper))
     }
 
     /// One Levenberg–Marquardt descent from the current vector of `scratch`; leaves the

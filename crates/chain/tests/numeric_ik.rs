@@ -6,10 +6,12 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use chain::{
     Chain, ChainError, DhConvention, DhJoint, JointKind, NUMERIC_IK_MAX_DOF, NumericIk,
-    NumericIkReport, SplitMix64,
+    NumericIkReport,
 };
 use dq_core::{Quaternion, UnitDualQuaternion};
 use proptest::prelude::*;
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
 
 fn ur5_rows() -> [DhJoint; 6] {
     [
@@ -72,13 +74,13 @@ fn prismatic_arm() -> Chain {
 }
 
 /// A joint vector drawn uniformly within each joint's limits (±π without limits).
-fn random_joints(chain: &Chain, rng: &mut SplitMix64) -> Vec<f64> {
+fn random_joints(chain: &Chain, rng: &mut Pcg64) -> Vec<f64> {
     chain
         .joints()
         .iter()
         .map(|j| match j.limits() {
-            Some(l) => rng.uniform(l.lower, l.upper),
-            None => rng.uniform(-PI, PI),
+            Some(l) => rng.random_range(l.lower..l.upper),
+            None => rng.random_range(-PI..PI),
         })
         .collect()
 }
@@ -131,7 +133,7 @@ proptest! {
     #[test]
     fn reaches_random_ur5_poses(seed in any::<u64>(), target_seed in any::<u64>()) {
         let chain = ur5();
-        let q = random_joints(&chain, &mut SplitMix64::new(target_seed));
+        let q = random_joints(&chain, &mut Pcg64::seed_from_u64(target_seed));
         let target = chain.fk(&q).unwrap();
         let ik = NumericIk { seed, ..NumericIk::default() };
         let (report, out) = solve_checked(&ik, &chain, &target, &[0.0; 6]);
@@ -143,7 +145,7 @@ proptest! {
     #[test]
     fn reaches_random_seven_dof_poses_within_limits(seed in any::<u64>(), target_seed in any::<u64>()) {
         let chain = seven_dof();
-        let mut rng = SplitMix64::new(target_seed);
+        let mut rng = Pcg64::seed_from_u64(target_seed);
         let q = random_joints(&chain, &mut rng);
         let initial = random_joints(&chain, &mut rng);
         let target = chain.fk(&q).unwrap();
@@ -155,7 +157,7 @@ proptest! {
     #[test]
     fn limited_ur5_answers_stay_within_limits(seed in any::<u64>(), target_seed in any::<u64>()) {
         let chain = ur5_limited();
-        let mut rng = SplitMix64::new(target_seed);
+        let mut rng = Pcg64::seed_from_u64(target_seed);
         let q = random_joints(&chain, &mut rng);
         let initial = random_joints(&chain, &mut rng);
         let target = chain.fk(&q).unwrap();
@@ -179,7 +181,7 @@ proptest! {
     #[test]
     fn works_with_prismatic_joints(seed in any::<u64>(), target_seed in any::<u64>()) {
         let chain = prismatic_arm();
-        let q = random_joints(&chain, &mut SplitMix64::new(target_seed));
+        let q = random_joints(&chain, &mut Pcg64::seed_from_u64(target_seed));
         let target = chain.fk(&q).unwrap();
         let ik = NumericIk { seed, ..NumericIk::default() };
         let (report, _) = solve_checked(&ik, &chain, &target, &[0.5, 0.0, 0.0, 0.0, 0.0, 0.0]);
@@ -195,7 +197,7 @@ proptest! {
             DhJoint::prismatic(0.1, 0.0, -FRAC_PI_2, 0.0).with_limits(0.0, 0.8),
             DhJoint::revolute(0.0, 0.25, 0.0, 0.0),
         ]).unwrap();
-        let q = random_joints(&chain, &mut SplitMix64::new(target_seed));
+        let q = random_joints(&chain, &mut Pcg64::seed_from_u64(target_seed));
         let target = chain.fk(&q).unwrap();
         let ik = NumericIk { seed, ..NumericIk::default() };
         let (report, _) = solve_checked(&ik, &chain, &target, &[0.0; 3]);
@@ -301,19 +303,27 @@ fn single_joint_target_outside_limits_fails_at_the_limit() {
 #[test]
 fn same_seed_same_answer_other_seed_other_path() {
     let chain = seven_dof();
-    let mut rng = SplitMix64::new(99);
-    let target = chain.fk(&random_joints(&chain, &mut rng)).unwrap();
-    // Start at a limit-pressed vector so the first attempt is unlikely to be the one.
+    // Start at a limit-pressed vector, and take the first random target the attempt from
+    // there does not reach, so that the answer depends on the restarts.
     let initial = [2.96, -2.09, 2.96, -2.09, 2.96, -2.09, 3.05];
-    let run = |seed| {
-        let ik = NumericIk {
-            seed,
-            max_iterations: 8,
-            max_restarts: 200,
-            ..NumericIk::default()
-        };
-        solve_checked(&ik, &chain, &target, &initial)
+    let settings = |seed, max_restarts| NumericIk {
+        seed,
+        max_iterations: 8,
+        max_restarts,
+        ..NumericIk::default()
     };
+    let target = (0..100)
+        .map(|k| {
+            let q = random_joints(&chain, &mut Pcg64::seed_from_u64(k));
+            chain.fk(&q).unwrap()
+        })
+        .find(|target| {
+            !solve_checked(&settings(0, 0), &chain, target, &initial)
+                .0
+                .converged
+        })
+        .expect("a target the first attempt misses");
+    let run = |seed| solve_checked(&settings(seed, 200), &chain, &target, &initial);
     let (a, qa) = run(7);
     let (b, qb) = run(7);
     assert_eq!(a, b);
@@ -374,16 +384,4 @@ fn wrong_lengths_and_too_many_joints_are_errors() {
         ik.solve(&long, &target, &q, &mut out),
         count(NUMERIC_IK_MAX_DOF, NUMERIC_IK_MAX_DOF + 1)
     );
-}
-
-#[test]
-fn splitmix_is_reproducible_and_uniform_enough() {
-    let mut a = SplitMix64::new(123);
-    let mut b = SplitMix64::new(123);
-    let xs: Vec<f64> = (0..10_000).map(|_| a.next_f64()).collect();
-    assert!(xs.iter().all(|&x| x == b.next_f64()));
-    assert!(xs.iter().all(|x| (0.0..1.0).contains(x)));
-    let mean = xs.iter().sum::<f64>() / xs.len() as f64;
-    // Standard error of the mean of U(0,1) over 10⁴ draws is 0.0029; allow 5σ.
-    assert!((mean - 0.5).abs() < 0.015, "{mean}");
 }
