@@ -1,7 +1,8 @@
 //! The allowed-collision-matrix generator: sample random configurations and disable the
 //! link pairs that are always or never in collision, as robot-setup tools do.
 
-use chain::SplitMix64;
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
 
 use crate::acm::{AllowedCollisionMatrix, DisableReason};
 use crate::model::{ObjectId, ObjectKind, ObjectPair};
@@ -102,11 +103,11 @@ impl CollisionModel {
             }
         });
         let mut counts = vec![0usize; candidates.len()];
-        let mut rng = SplitMix64::new(seed);
+        let mut rng = Pcg64::seed_from_u64(seed);
         let mut q = vec![0.0; bounds.len()];
         for _ in 0..samples {
             for (v, &(lo, hi)) in q.iter_mut().zip(&bounds) {
-                *v = lo + (hi - lo) * rng.next_f64();
+                *v = lo + (hi - lo) * rng.random::<f64>();
             }
             self.prepare(&q, &mut scratch)?;
             for (count, &p) in counts.iter_mut().zip(&candidates) {

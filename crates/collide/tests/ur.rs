@@ -7,6 +7,7 @@ use collide::{Geometry, MeshMode, Verdict};
 use common::{HOME, MODELS, grooved_model, temp_dir, ur_chain, ur_model};
 use dq_core::{Quaternion, UnitDualQuaternion};
 use proptest::prelude::*;
+use rand::{RngExt, SeedableRng};
 
 #[test]
 fn home_and_zero_poses_are_free_on_every_model() {
@@ -121,13 +122,13 @@ fn tool_driven_into_the_base_collides() {
 fn queries_agree_with_each_other_and_are_deterministic() {
     let m = grooved_model("ur5", &temp_dir("ur-agree"), MeshMode::Exact);
     let prim = ur_model("ur5");
-    let mut rng = chain::SplitMix64::new(42);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(42);
     for model in [&m, &prim] {
         let mut s = model.scratch();
         let mut s2 = model.scratch();
         for _ in 0..300 {
             let q: Vec<f64> = (0..6)
-                .map(|_| (rng.next_f64() - 0.5) * 2.0 * std::f64::consts::PI)
+                .map(|_| (rng.random::<f64>() - 0.5) * 2.0 * std::f64::consts::PI)
                 .collect();
             let first = model.collides(&q, &mut s).unwrap();
             let all = model.colliding_pairs(&q, &mut s).unwrap().to_vec();
@@ -147,9 +148,9 @@ fn queries_agree_with_each_other_and_are_deterministic() {
 #[test]
 fn batch_matches_one_by_one() {
     let m = ur_model("ur10e");
-    let mut rng = chain::SplitMix64::new(3);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
     let configs: Vec<[f64; 6]> = (0..2000)
-        .map(|_| std::array::from_fn(|_| (rng.next_f64() - 0.5) * 2.0 * std::f64::consts::PI))
+        .map(|_| std::array::from_fn(|_| (rng.random::<f64>() - 0.5) * 2.0 * std::f64::consts::PI))
         .collect();
     let batch = m.verdict_batch(&configs);
     let mut s = m.scratch();
@@ -248,13 +249,13 @@ fn table_plane_rejects_branches_below_it() {
     ];
     let mut table_rejects = 0;
     let mut free_count = 0;
-    let mut rng = chain::SplitMix64::new(9);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(9);
     for _ in 0..40 {
         // Poses above the table, tool pointing down.
         let t = [
-            0.2 + 0.3 * rng.next_f64(),
-            -0.4 + 0.8 * rng.next_f64(),
-            0.1 + 0.3 * rng.next_f64(),
+            0.2 + 0.3 * rng.random::<f64>(),
+            -0.4 + 0.8 * rng.random::<f64>(),
+            0.1 + 0.3 * rng.random::<f64>(),
         ];
         let pose = UnitDualQuaternion::from_rotation_translation(
             Quaternion::rot_x(std::f64::consts::PI),
@@ -303,11 +304,15 @@ fn meshes_exact_inside_hull_inside_primitives() {
         assert!(exact.collides(&q, &mut se).unwrap().is_none());
         assert!(hull.collides(&q, &mut sh).unwrap().is_none());
     }
-    let mut rng = chain::SplitMix64::new(5);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
     let mut differ = 0;
-    for _ in 0..1500 {
+    // Configurations where the grooves decide contact are rare (of the order of one in a
+    // few thousand): keep sampling past the first 1,500 until one is found.
+    let mut samples = 0;
+    while samples < 1500 || (differ == 0 && samples < 30_000) {
+        samples += 1;
         let q: Vec<f64> = (0..6)
-            .map(|_| (rng.next_f64() - 0.5) * 2.0 * std::f64::consts::PI)
+            .map(|_| (rng.random::<f64>() - 0.5) * 2.0 * std::f64::consts::PI)
             .collect();
         let e = exact.distance(&q, &mut se).unwrap().min_distance;
         let h = hull.distance(&q, &mut sh).unwrap().min_distance;
@@ -325,7 +330,10 @@ fn meshes_exact_inside_hull_inside_primitives() {
             differ += 1;
         }
     }
-    assert!(differ > 0, "the grooves never mattered");
+    assert!(
+        differ > 0,
+        "the grooves never mattered in {samples} samples"
+    );
 }
 
 proptest! {

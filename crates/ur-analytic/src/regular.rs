@@ -253,15 +253,16 @@ mod tests {
     use super::solve_regular;
     use crate::closed_form::{NEAR_MISS, PoseTerms};
     use crate::{IkSolutions, UrGeometry, UrSolver};
-    use chain::SplitMix64;
+    use rand::{RngExt, SeedableRng};
+    use rand_pcg::Pcg64;
 
     /// The regular path and the branch-by-branch path are two codings of the same
     /// equations: on random joints of all nine models they must give the same solutions
     /// (branches, order, joints to rounding), and the regular one must serve nearly all poses.
     #[test]
     fn regular_path_agrees_with_the_branch_by_branch_path() {
-        let mut rng = SplitMix64::new(7);
-        let mut unit = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let mut rng = Pcg64::seed_from_u64(7);
+        let mut unit = || rng.random::<f64>();
         for (name, geometry) in UrGeometry::MODELS {
             let solver = UrSolver::new(geometry).unwrap();
             let (mut regular, trials) = (0, 20_000);
