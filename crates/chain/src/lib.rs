@@ -1,4 +1,6 @@
-//! # chain — serial kinematic chains with dual-quaternion forward kinematics
+#![doc = include_str!("../README.md")]
+//!
+//! ## What is in it
 //!
 //! A [`Chain`] is an immutable model of a serial arm from a base link to a tip link: per
 //! moving joint its type, unit axis, constant origin and limits, with fixed joints folded
@@ -11,24 +13,16 @@
 //!   axes, pure translations) precomputed per joint — no allocation. Chains whose joints
 //!   turn about coordinate axes behind quarter-turn origins (every DH table, every UR URDF)
 //!   carry those turns to the tip and run the rest as one straight line of two-lane
-//!   arithmetic (under 50 ns for a UR5 here);
+//!   arithmetic;
 //! - [`Chain::fk_all`] / [`Chain::link_pose`]: every link frame the chain carries (also the
 //!   ones hanging off it by fixed joints, such as `flange` or `tool0`);
 //! - [`Chain::fk_matrix`] and friends: an independent homogeneous-matrix reference built
-//!   with nalgebra from the same source data, for cross-checks and benchmarks.
-//!
-//! ```
-//! use chain::{Chain, DhConvention, DhJoint};
-//! let planar = Chain::from_dh(DhConvention::Standard, &[
-//!     DhJoint::revolute(0.0, 1.0, 0.0, 0.0),
-//!     DhJoint::prismatic(0.0, 0.0, 0.0, 0.0),
-//! ]).unwrap();
-//! let pose = planar.fk(&[std::f64::consts::FRAC_PI_2, 0.25]).unwrap();
-//! let m = planar.fk_matrix(&[std::f64::consts::FRAC_PI_2, 0.25]).unwrap();
-//! let p = pose.translation();
-//! assert!((p[1] - 1.0).abs() < 1e-15 && (p[2] - 0.25).abs() < 1e-15);
-//! assert!((m[(1, 3)] - p[1]).abs() < 1e-15 && (m[(2, 3)] - p[2]).abs() < 1e-15);
-//! ```
+//!   with nalgebra from the same source data, for cross-checks and benchmarks;
+//! - [`Chain::jacobian`], [`Chain::pose_jacobian`]: geometric and dual-quaternion Jacobians
+//!   from the same single pass;
+//! - [`NumericIk`]: damped least-squares IK for any chain, within the joint limits;
+//! - [`Chain::with_locked_joints`]: the chain with some joints held at values, whose joint
+//!   vectors are the free joints only.
 
 mod axes;
 mod axis_steps;

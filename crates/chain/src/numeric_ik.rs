@@ -28,8 +28,9 @@ const MIN_DAMPING: f64 = 1e-14;
 /// below 1e-3 of the plain gradient step for any arm with `|J| ≈ 1`); restart.
 const MAX_DAMPING: f64 = 1e3;
 /// Damping factor after an accepted step (shrink) and after a rejected one (grow). Tuned
-/// on the UR5 benchmark of `examples/numeric_ik_rate.rs`: 0.3/10 needs fewer iterations than
-/// the textbook 0.1/10 (26.9 → 24.2 per solve) and reaches Gauss–Newton within a few steps.
+/// on the UR5 benchmark of `examples/numeric_ik_rate.rs`: a gentler shrink than the
+/// textbook 0.1 takes fewer iterations per solve there and still reaches Gauss–Newton
+/// within a few steps.
 const DAMPING_SHRINK: f64 = 0.3;
 const DAMPING_GROW: f64 = 10.0;
 /// Stall test: every `STALL_WINDOW` steps the cost `|e|²` must have fallen below

@@ -1,4 +1,4 @@
-//! The nine UR URDFs of `robots/` against UR's published DH tables (DESIGN.md §4).
+//! The nine UR URDFs of `robots/` against UR's published DH tables.
 
 mod common;
 
@@ -97,7 +97,7 @@ fn all_nine_load_base_to_tool0() {
         for link in ["base_link", "flange", "tool0", "wrist_3_link"] {
             assert!(arm.link_index(link).is_some(), "{name}: {link}");
         }
-        // DESIGN.md §3: UR3 and UR3e declare wrist_3 continuous.
+        // As in the official descriptions, UR3 and UR3e declare wrist_3 continuous.
         let wrist_3 = arm.joints()[5].kind();
         let continuous = name == "ur3" || name == "ur3e";
         assert_eq!(wrist_3 == JointKind::Continuous, continuous, "{name}");

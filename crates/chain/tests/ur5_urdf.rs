@@ -170,7 +170,8 @@ proptest! {
         }
         let tool0 = arm.link_pose(&q, "tool0").unwrap();
         prop_assert!(dq_gap(tool0, arm.fk(&q).unwrap()) < 1e-15);
-        // DESIGN.md §3: ft_frame = tool0 · Rx(π); flange → tool0 = rpy(π/2, 0, π/2).
+        // The official description's frames: ft_frame = tool0 · Rx(π); flange → tool0 =
+        // rpy(π/2, 0, π/2).
         let rx_pi = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_x(PI), [0.0; 3]);
         prop_assert!(dq_gap(tool0 * rx_pi, arm.link_pose(&q, "ft_frame").unwrap()) < 1e-12);
         let flange_tool0 = UnitDualQuaternion::from_rotation_translation(

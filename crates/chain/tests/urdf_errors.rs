@@ -265,10 +265,14 @@ proptest! {
         bytes.truncate(cut.max(1).min(bytes.len()));
         if let Some(b) = bytes.get_mut(flip) { *b = byte; }
         let text = String::from_utf8_lossy(&bytes);
-        if let Ok(arm) = Chain::from_urdf_str(&text, None, None) {
+        match Chain::from_urdf_str(&text, None, None) {
             // Whatever survived the corruption is a usable chain.
-            let pose = arm.fk(&vec![0.3; arm.dof()]).unwrap();
-            prop_assert!(pose.translation().iter().all(|c| c.is_finite()));
+            Ok(arm) => {
+                let pose = arm.fk(&vec![0.3; arm.dof()]).unwrap();
+                prop_assert!(pose.translation().iter().all(|c| c.is_finite()));
+            }
+            // Anything else is refused with a message.
+            Err(e) => prop_assert!(!e.to_string().is_empty()),
         }
     }
 }

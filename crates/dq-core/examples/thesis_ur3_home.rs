@@ -4,7 +4,7 @@
 //!
 //! Forward kinematics in standard Denavit–Hartenberg form: joint i contributes
 //! `Rz(θᵢ) · Tz(dᵢ) · Tx(aᵢ) · Rx(αᵢ)`, and the pose of the flange frame `tool0` in the
-//! `base` frame (DESIGN.md §3: DH frame 0 is `base`, DH frame 6 is `tool0`) is the product
+//! `base` frame (DH frame 0 is `base`, DH frame 6 is `tool0`) is the product
 //! of the six joint transforms, each a unit dual quaternion.
 //!
 //! Frames of the TCP point. The thesis's program offers two variants of the same TCP:
@@ -22,7 +22,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use dq_core::{Quaternion, UnitDualQuaternion};
 
-/// The UR3 DH parameters (DESIGN.md §4): `(d, a, α)` per joint, metres and radians.
+/// The UR3 DH parameters (Universal Robots' published table): `(d, a, α)` per joint, metres and radians.
 const UR3_DH: [(f64, f64, f64); 6] = [
     (0.1519, 0.0, FRAC_PI_2),
     (0.0, -0.24365, 0.0),

@@ -1,4 +1,6 @@
-//! # dq-core — dual-quaternion algebra for rigid-body kinematics
+#![doc = include_str!("../README.md")]
+//!
+//! ## What is in it
 //!
 //! The algebra the rest of dqk stands on, in f64 throughout:
 //!
@@ -21,15 +23,6 @@
 //! Conventions: `a * b` applies `b` first; `q` and `−q` are the same rotation, so pose
 //! comparison ([`UnitDualQuaternion::approx_eq`], [`UnitDualQuaternion::distance`]) ignores
 //! the sign. Constructors from user data validate and return [`DqError`]; nothing panics.
-//!
-//! ```
-//! use dq_core::{Quaternion, UnitDualQuaternion};
-//! // A joint: rotate 90° about z, then move 1 along x.
-//! let joint = UnitDualQuaternion::from_rotation_translation(
-//!     Quaternion::rot_z(std::f64::consts::FRAC_PI_2), [1.0, 0.0, 0.0]);
-//! let p = (joint * joint).transform_point([0.0, 0.0, 0.0]);
-//! assert!((p[0] - 1.0).abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
-//! ```
 
 mod angle;
 mod dual_number;

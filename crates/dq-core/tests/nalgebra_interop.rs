@@ -22,7 +22,7 @@ proptest! {
         let uq = na::UnitQuaternion::try_from(a.rotation()).unwrap();
         let e = rotation_diff(Quaternion::from(uq), a.rotation());
         // The checked conversion divides by the norm (itself ~2 ulp from 1): a few ulp of
-        // the largest coefficient, bound 8e-16 (seen 4.4e-16 over 100 000 cases).
+        // the largest coefficient, bound 8e-16.
         prop_assert!(e < 8e-16, "error {e:e}");
 
         let ours = a.transform_point(p);

@@ -3,9 +3,8 @@
 //! Tolerances: inputs are unit quaternions and translations of at most 2 m per coordinate
 //! (|t| ≤ 3.5), so dual parts are at most 1.75 in size. One quaternion product of such
 //! numbers rounds each coefficient by at most ~4 ulp of the largest term, i.e. ~1e-15 for the
-//! dual parts. Each bound below is stated per test; they were set from that rounding analysis
-//! and checked against the largest errors seen over 20 000 random cases, which were 2–4×
-//! smaller than the bounds (so the bounds are tight, not loose enough to hide a mistake).
+//! dual parts. Each bound below is stated per test and set from that rounding analysis, a
+//! small multiple of the rounding it allows (tight, not loose enough to hide a mistake).
 
 mod common;
 
@@ -16,14 +15,14 @@ use proptest::prelude::*;
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
 
-    /// (ab)c = a(bc). Four products of operands ≤ 1.75 in size: bound 4e-15 (seen 1.3e-15).
+    /// (ab)c = a(bc). Four products of operands ≤ 1.75 in size: bound 4e-15.
     #[test]
     fn composition_is_associative(a in pose(), b in pose(), c in pose()) {
         let e = pose_diff((a * b) * c, a * (b * c));
         prop_assert!(e < 4e-15, "error {e:e}");
     }
 
-    /// t t⁻¹ = t⁻¹ t = 1. One product each: bound 2e-15 (seen 6.7e-16).
+    /// t t⁻¹ = t⁻¹ t = 1. One product each: bound 2e-15.
     #[test]
     fn inverse_gives_identity(t in pose()) {
         let e = pose_diff(t * t.inverse(), UnitDualQuaternion::IDENTITY)
@@ -32,7 +31,7 @@ proptest! {
     }
 
     /// The point map of the dual quaternion equals that of its homogeneous matrix. Points
-    /// and translations ≤ 2 per coordinate, results ≤ ~7 (ulp 8.9e-16): bound 5e-15 (seen 1.8e-15).
+    /// and translations ≤ 2 per coordinate, results ≤ ~7 (ulp 8.9e-16): bound 5e-15.
     #[test]
     fn transform_point_agrees_with_homogeneous_matrix(t in pose(), p in translation()) {
         let m = t.to_homogeneous();
@@ -46,7 +45,7 @@ proptest! {
     }
 
     /// matrix → DQ → matrix, and DQ → matrix → DQ, for general rotations. The matrix entries
-    /// are ≤ 1 (rotation) and ≤ 2 (translation): bound 2e-15 on both (seen 6.7e-16).
+    /// are ≤ 1 (rotation) and ≤ 2 (translation): bound 2e-15 on both.
     #[test]
     fn matrix_round_trip(t in pose()) {
         let m = t.to_homogeneous();
@@ -60,8 +59,8 @@ proptest! {
     }
 
     /// The same round trip within 1e-9 rad of 180°, where the trace branch (3.42) would lose
-    /// everything and the diagonal branches (3.43–3.45) must take over: same bounds (seen
-    /// 6.7e-16), and 8e-16 on the quaternion alone (seen 4.4e-16).
+    /// everything and the diagonal branches (3.43–3.45) must take over: same bounds, and
+    /// 8e-16 on the quaternion alone.
     #[test]
     fn matrix_round_trip_near_half_turn(q in near_half_turn(), p in translation()) {
         let t = UnitDualQuaternion::from_rotation_translation(q, p);
@@ -85,7 +84,7 @@ proptest! {
     }
 
     /// exp(log t) = t. log and exp each cost a handful of rounded operations on numbers ≤ 2:
-    /// bound 3e-15 (seen 8.9e-16; the angle-dependent factors are computed to a few ulp).
+    /// bound 3e-15 (the angle-dependent factors are computed to a few ulp).
     #[test]
     fn log_exp_round_trip(t in pose()) {
         let e = pose_diff(UnitDualQuaternion::exp(t.log()), t);
@@ -96,7 +95,7 @@ proptest! {
     }
 
     /// exp(log t) = t for rotations below 1e-8 rad (down to 0), where the series are used:
-    /// bound 1e-15 (seen 1.1e-16: only the halving and doubling of t round), and nothing is NaN.
+    /// bound 1e-15 (only the halving and doubling of t round), and nothing is NaN.
     #[test]
     fn log_exp_round_trip_tiny_angles(q in tiny_rotation(), p in translation()) {
         let t = UnitDualQuaternion::from_rotation_translation(q, p);
@@ -110,7 +109,7 @@ proptest! {
     }
 
     /// log(exp ξ) = ξ for twists with rotation part below π/2 (half-angle, so a
-    /// rotation below π, where the log is the principal one): bound 4e-15 (seen 1.3e-15).
+    /// rotation below π, where the log is the principal one): bound 4e-15.
     #[test]
     fn exp_log_round_trip(axis in unit_vector(), h in 0.0f64..1.5, b in translation()) {
         let xi = DualQuaternion::new(
@@ -122,7 +121,7 @@ proptest! {
         prop_assert!(e < 4e-15, "error {e:e}");
     }
 
-    /// Quaternion log/exp round trip, including tiny and near-π angles: bound 8e-16 (seen 5.9e-16).
+    /// Quaternion log/exp round trip, including tiny and near-π angles: bound 8e-16.
     #[test]
     fn quaternion_log_exp_round_trip(q in prop_oneof![rotation(), tiny_rotation(), near_half_turn()]) {
         let back = q.log().exp();
@@ -130,15 +129,14 @@ proptest! {
     }
 
     /// Powers add: tᵃ tᵇ = tᵃ⁺ᵇ (same screw axis). Exponents up to ±2 each scale the
-    /// logarithm up to 4×, so the intermediate dual parts reach ~7 (ulp 8.9e-16): bound 1e-14
-    /// (seen 4.3e-15 over 100 000 cases).
+    /// logarithm up to 4×, so the intermediate dual parts reach ~7 (ulp 8.9e-16): bound 1e-14.
     #[test]
     fn powers_add(t in pose(), a in -2.0f64..2.0, b in -2.0f64..2.0) {
         let e = pose_diff(t.powf(a) * t.powf(b), t.powf(a + b));
         prop_assert!(e < 1e-14, "error {e:e}");
     }
 
-    /// ScLERP starts at a and ends at b (up to sign): bound 4e-15 (seen 1.3e-15).
+    /// ScLERP starts at a and ends at b (up to sign): bound 4e-15.
     #[test]
     fn sclerp_endpoints(a in pose(), b in pose()) {
         prop_assert!(pose_diff(a.sclerp(b, 0.0), a) < 4e-15);
@@ -151,7 +149,7 @@ proptest! {
 
     /// Constant screw velocity: the motion over [τ, τ+Δ] is the same for every τ, it is the
     /// Δ-th power of the whole relative motion, and the path is the short one (turns ≤ π).
-    /// Several products and log/exp round trips: bound 5e-15 (seen 1.8e-15); angles 2e-15 (seen 6.7e-16).
+    /// Several products and log/exp round trips: bound 5e-15; angles 2e-15.
     #[test]
     fn sclerp_has_constant_screw_velocity(
         a in pose(), b in pose(), t1 in 0.0f64..0.8, t2 in 0.0f64..0.8, dt in 0.0f64..0.2
@@ -265,7 +263,7 @@ proptest! {
     }
 
     /// Screw parameters reproduce the transform, with a unit axis and a moment orthogonal to
-    /// it, including angles below 1e-8 (bound 3e-15, seen 6.7e-16: the moment grows like
+    /// it, including angles below 1e-8 (bound 3e-15: the moment grows like
     /// cot(θ/2) for small angles, but its relative rounding stays a few ulp and sin(θ/2)
     /// scales it back; orthogonality is checked relative to |m|); and a screw built from axis point, angle and slide moves points as
     /// rotate-about-the-line-then-slide does.
@@ -304,8 +302,7 @@ proptest! {
         prop_assert!((q.rotation_angle() - angle).abs() < 1e-15);
     }
 
-    /// Quaternion slerp: endpoints, shortest path, constant angular velocity (bound 2e-15,
-    /// seen 5.6e-16).
+    /// Quaternion slerp: endpoints, shortest path, constant angular velocity (bound 2e-15).
     #[test]
     fn slerp_properties(a in rotation(), b in rotation(), t in 0.0f64..1.0) {
         prop_assert!(rotation_diff(a.slerp(b, 0.0), a) < 1e-15);

@@ -1,4 +1,4 @@
-//! The thesis's worked examples (seed thesis §3.4–3.5, §4.5) and DESIGN.md §4 known values.
+//! The thesis's worked examples (seed thesis §3.4–3.5, §4.5) and known UR poses.
 
 mod common;
 
@@ -63,7 +63,7 @@ proptest! {
     }
 }
 
-/// Thesis Table 4.2 / §4.5 and DESIGN.md §4: the UR3 at q = (0, −π/2, 0, −π/2, 0, 0) has its
+/// Thesis Table 4.2 / §4.5: the UR3 at q = (0, −π/2, 0, −π/2, 0, 0) has its
 /// flange at (0, −0.19425, 0.69415) with tool0 orientation (0, 0, 0.707107, −0.707107); the
 /// printed values are rounded to 5 and 6 digits, the computed ones are sums and products of
 /// the DH numbers (exact to ~1e-16), so the bounds are 1e-15 on the position and the
@@ -114,7 +114,7 @@ fn ur3_home_pose_tcp_point() {
 }
 
 /// The FK written with the specialised joint product (mul_rot_z, mul_translation,
-/// mul_rot_x) equals the general-product FK (bound 1e-15) — and the DESIGN.md §4 UR5 value,
+/// mul_rot_x) equals the general-product FK (bound 1e-15) — and a known UR5 pose,
 /// which is given to 9 digits (bound 1e-9).
 #[test]
 fn ur5_known_pose_with_specialised_products() {

@@ -8,7 +8,8 @@ use dq_core::UnitDualQuaternion;
 use nalgebra::Matrix4;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// UR's published DH parameters (DESIGN.md §4): name, d1, a2, a3, d4, d5, d6.
+/// UR's published DH parameters (Universal Robots' "DH parameters for calculations of
+/// kinematics and dynamics"): name, d1, a2, a3, d4, d5, d6.
 pub const UR_MODELS: [(&str, [f64; 6]); 9] = [
     (
         "ur3",

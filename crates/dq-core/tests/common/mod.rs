@@ -71,7 +71,7 @@ fn max4(q: Quaternion) -> f64 {
     q.to_array().iter().fold(0.0, |m, c| m.max(c.abs()))
 }
 
-/// The UR3 DH table (DESIGN.md §4): (d, a, α) per joint, metres and radians.
+/// The UR3 DH table (Universal Robots' published parameters): (d, a, α) per joint, metres and radians.
 pub const UR3_DH: [(f64, f64, f64); 6] = [
     (0.1519, 0.0, std::f64::consts::FRAC_PI_2),
     (0.0, -0.24365, 0.0),
