@@ -282,27 +282,11 @@ fn any_product(steps: &[AxisStep], q: &[f64], tip: &AxisTip) -> UnitDualQuaterni
 #[cfg(test)]
 mod tests {
     use super::AxisTip;
+    use crate::test_arms::ur5_dh;
     use crate::{Chain, DhConvention, DhJoint};
     use dq_core::{Quaternion, UnitDualQuaternion};
 
     const UR5_URDF: &str = include_str!("../../../robots/ur5.urdf");
-
-    fn ur5_dh() -> Chain {
-        let h = core::f64::consts::FRAC_PI_2;
-        let rows = [
-            (0.089159, 0.0, h),
-            (0.0, -0.425, 0.0),
-            (0.0, -0.39225, 0.0),
-            (0.10915, 0.0, h),
-            (0.09465, 0.0, -h),
-            (0.0823, 0.0, 0.0),
-        ];
-        let joints: Vec<_> = rows
-            .iter()
-            .map(|&(d, a, alpha)| DhJoint::revolute(d, a, alpha, 0.0))
-            .collect();
-        Chain::from_dh(DhConvention::Standard, &joints).unwrap()
-    }
 
     #[test]
     fn ur_tables_and_urdfs_take_the_lane_product() {

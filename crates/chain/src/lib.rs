@@ -36,6 +36,8 @@ mod locked;
 mod matrix_steps;
 mod model;
 mod numeric_ik;
+#[cfg(test)]
+mod test_arms;
 mod urdf;
 
 pub use dh::{DhConvention, DhJoint};

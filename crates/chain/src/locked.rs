@@ -224,24 +224,7 @@ impl Chain {
 
 #[cfg(test)]
 mod tests {
-    use crate::{Chain, DhConvention, DhJoint};
-
-    fn ur5() -> Chain {
-        let h = core::f64::consts::FRAC_PI_2;
-        let rows = [
-            (0.089159, 0.0, h),
-            (0.0, -0.425, 0.0),
-            (0.0, -0.39225, 0.0),
-            (0.10915, 0.0, h),
-            (0.09465, 0.0, -h),
-            (0.0823, 0.0, 0.0),
-        ];
-        let joints: Vec<_> = rows
-            .iter()
-            .map(|&(d, a, alpha)| DhJoint::revolute(d, a, alpha, 0.0))
-            .collect();
-        Chain::from_dh(DhConvention::Standard, &joints).unwrap()
-    }
+    use crate::test_arms::ur5_dh as ur5;
 
     #[test]
     fn a_lock_at_a_quarter_turn_keeps_the_lane_product_and_any_other_falls_back() {

@@ -154,21 +154,7 @@ fn locking_in_steps_equals_locking_at_once_and_nothing_changes_nothing() {
 #[test]
 fn numeric_ik_solves_the_locked_chain() {
     // A 7-joint arm with its third joint held is a 6-joint arm.
-    let h = std::f64::consts::FRAC_PI_2;
-    let rows = [
-        (0.34, -h),
-        (0.0, h),
-        (0.40, h),
-        (0.0, -h),
-        (0.40, -h),
-        (0.0, h),
-        (0.126, 0.0),
-    ];
-    let rows: Vec<DhJoint> = rows
-        .iter()
-        .map(|&(d, alpha)| DhJoint::revolute(d, 0.0, alpha, 0.0).with_limits(-2.9, 2.9))
-        .collect();
-    let arm = Chain::from_dh(DhConvention::Standard, &rows).unwrap();
+    let arm = seven_dof();
     let held = arm.with_locked_joints(&[("joint_3", 0.7)]).unwrap();
     assert_eq!(held.dof(), 6);
     let goal = [0.3, -0.8, 1.1, 0.4, -0.9, 0.2];
@@ -191,47 +177,40 @@ fn numeric_ik_solves_the_locked_chain() {
 #[test]
 fn bad_locks_are_refused_with_their_reason() {
     let arm = ur5_urdf();
-    let joint = |name: &str| name.to_owned();
-    assert_eq!(
-        arm.with_locked_joints(&[("no_such_joint", 0.0)]),
-        Err(ChainError::UnknownJoint {
-            joint: joint("no_such_joint")
-        })
-    );
-    assert_eq!(
-        arm.with_locked_joints(&[("flange-tool0", 0.0)]),
-        Err(ChainError::LockFixedJoint {
-            joint: joint("flange-tool0")
-        })
-    );
-    assert_eq!(
-        arm.with_locked_joints(&[("base_link-base_link_inertia", 0.0)]),
-        Err(ChainError::LockFixedJoint {
-            joint: joint("base_link-base_link_inertia")
-        })
-    );
-    assert_eq!(
-        arm.with_locked_joints(&[("elbow_joint", 0.0), ("elbow_joint", 0.1)]),
-        Err(ChainError::LockTwice {
-            joint: joint("elbow_joint")
-        })
-    );
+    let refused =
+        |chain: &Chain, locks: &[(&str, f64)]| chain.with_locked_joints(locks).unwrap_err();
+    let unknown = |name: &str| ChainError::UnknownJoint {
+        joint: name.to_owned(),
+    };
+    let fixed = |name: &str| ChainError::LockFixedJoint {
+        joint: name.to_owned(),
+    };
+    let twice = |name: &str| ChainError::LockTwice {
+        joint: name.to_owned(),
+    };
     let held = arm.with_locked_joints(&[("elbow_joint", 0.0)]).unwrap();
-    assert_eq!(
-        held.with_locked_joints(&[("elbow_joint", 0.0)]),
-        Err(ChainError::LockTwice {
-            joint: joint("elbow_joint")
-        })
-    );
-    // Fixed joints stay known as fixed on a locked chain.
-    assert_eq!(
-        held.with_locked_joints(&[("flange-tool0", 0.0)]),
-        Err(ChainError::LockFixedJoint {
-            joint: joint("flange-tool0")
-        })
-    );
+    let elbow_twice = [("elbow_joint", 0.0), ("elbow_joint", 0.1)];
+    for (chain, locks, error) in [
+        (
+            &arm,
+            &[("no_such_joint", 0.0)][..],
+            unknown("no_such_joint"),
+        ),
+        (&arm, &[("flange-tool0", 0.0)], fixed("flange-tool0")),
+        (
+            &arm,
+            &[("base_link-base_link_inertia", 0.0)],
+            fixed("base_link-base_link_inertia"),
+        ),
+        (&arm, &elbow_twice, twice("elbow_joint")),
+        (&held, &[("elbow_joint", 0.0)], twice("elbow_joint")),
+        // Fixed joints stay known as fixed on a locked chain.
+        (&held, &[("flange-tool0", 0.0)], fixed("flange-tool0")),
+    ] {
+        assert_eq!(refused(chain, locks), error, "{locks:?}");
+    }
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        let err = arm.with_locked_joints(&[("elbow_joint", bad)]).unwrap_err();
+        let err = refused(&arm, &[("elbow_joint", bad)]);
         assert!(
             matches!(&err, ChainError::LockNotFinite { joint, .. } if joint == "elbow_joint"),
             "{err}"

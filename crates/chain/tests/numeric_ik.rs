@@ -2,6 +2,9 @@
 //! seeds, joint limits, honest failure on unreachable poses, determinism, prismatic joints,
 //! short chains and argument errors. Every success is re-checked with an independent FK.
 
+mod common;
+
+use common::seven_dof;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use chain::{
@@ -33,27 +36,6 @@ fn ur5_limited() -> Chain {
     let rows = ur5_rows().map(|r| r.with_limits(-2.0 * PI, 2.0 * PI));
     let mut rows = rows;
     rows[2] = rows[2].with_limits(-PI, PI);
-    Chain::from_dh(DhConvention::Standard, &rows).unwrap()
-}
-
-/// A 7-DOF anthropomorphic arm (spherical shoulder and wrist, iiwa-like proportions).
-fn seven_dof() -> Chain {
-    let h = FRAC_PI_2;
-    let limits = [2.96, 2.09, 2.96, 2.09, 2.96, 2.09, 3.05];
-    let rows = [
-        (0.34, -h),
-        (0.0, h),
-        (0.40, h),
-        (0.0, -h),
-        (0.40, -h),
-        (0.0, h),
-        (0.126, 0.0),
-    ];
-    let rows: Vec<DhJoint> = rows
-        .iter()
-        .zip(limits)
-        .map(|(&(d, alpha), l)| DhJoint::revolute(d, 0.0, alpha, 0.0).with_limits(-l, l))
-        .collect();
     Chain::from_dh(DhConvention::Standard, &rows).unwrap()
 }
 

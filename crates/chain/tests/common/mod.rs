@@ -215,3 +215,24 @@ pub fn dq_gap(a: UnitDualQuaternion, b: UnitDualQuaternion) -> f64 {
     };
     gap(1.0).min(gap(-1.0))
 }
+
+/// A 7-DOF anthropomorphic arm (spherical shoulder and wrist, iiwa-like proportions).
+pub fn seven_dof() -> Chain {
+    let h = std::f64::consts::FRAC_PI_2;
+    let limits = [2.96, 2.09, 2.96, 2.09, 2.96, 2.09, 3.05];
+    let rows = [
+        (0.34, -h),
+        (0.0, h),
+        (0.40, h),
+        (0.0, -h),
+        (0.40, -h),
+        (0.0, h),
+        (0.126, 0.0),
+    ];
+    let rows: Vec<DhJoint> = rows
+        .iter()
+        .zip(limits)
+        .map(|(&(d, alpha), l)| DhJoint::revolute(d, 0.0, alpha, 0.0).with_limits(-l, l))
+        .collect();
+    Chain::from_dh(DhConvention::Standard, &rows).unwrap()
+}
