@@ -15,12 +15,11 @@ const CONFIGS: usize = 256;
 
 /// Fixed-seed random configurations free of collision in every model.
 fn free_configs(models: &[&CollisionModel]) -> Vec<[f64; 6]> {
-    let mut rng = chain::SplitMix64::new(2024);
+    let mut rng = dqk_benches::rng(2024);
     let mut scratches: Vec<_> = models.iter().map(|m| m.scratch()).collect();
     let mut out = Vec::with_capacity(CONFIGS);
     while out.len() < CONFIGS {
-        let q: [f64; 6] =
-            std::array::from_fn(|_| (rng.next_f64() - 0.5) * 2.0 * std::f64::consts::PI);
+        let q = dqk_benches::joint_vector(&mut rng);
         let free = models
             .iter()
             .zip(scratches.iter_mut())

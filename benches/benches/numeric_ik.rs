@@ -1,22 +1,18 @@
 //! The generic numerical IK of `chain` on the UR5: one solve of a random reachable pose
 //! (`fk` of a joint vector uniform in `[−π, π]⁶`) from the zero vector, default settings
 //! (tolerance 1e-10 m / 1e-10 rad, restart seed 0). Inputs cycle over 1024 precomputed
-//! targets drawn with `chain::SplitMix64` (seed 1). Also the Jacobians the solver runs on
+//! targets drawn with `dqk_benches::joint_vectors` (seed 1). Also the Jacobians the solver runs on
 //! (`jacobian/ur5_geometric`, `jacobian/ur5_pose`), over the joint vectors of those targets.
 
-use std::f64::consts::PI;
 use std::hint::black_box;
 
-use chain::{NumericIk, SplitMix64};
+use chain::NumericIk;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn bench_numeric_ik(c: &mut Criterion) {
     let arm =
         dqk_benches::ur_dh_chain(&ur_analytic::UrGeometry::UR5).expect("the UR5 DH table is valid");
-    let mut rng = SplitMix64::new(1);
-    let joints: Vec<[f64; 6]> = (0..1024)
-        .map(|_| std::array::from_fn(|_| rng.uniform(-PI, PI)))
-        .collect();
+    let joints = dqk_benches::joint_vectors(1024, 1);
     let targets: Vec<_> = joints
         .iter()
         .map(|q| arm.fk(q).expect("six joint values"))

@@ -5,30 +5,49 @@ use std::f64::consts::PI;
 
 use dq_core::{Quaternion, UnitDualQuaternion};
 use nalgebra::{Isometry3, Matrix3, Matrix4, Point3, Vector4};
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
 use ur_analytic::{UrGeometry, UrSolver};
 
 /// Inputs per bench: enough to defeat branch prediction on the data, small enough for L1.
 pub const INPUTS: usize = 1024;
 
-/// `n` joint vectors uniform in [−π, π)⁶ from a fixed-seed xorshift generator.
+/// The one seeded generator of the benches and the report (PCG-64): the same seed draws the
+/// same inputs on every machine and in every run.
+///
+/// ```
+/// use rand::RngExt;
+/// let (mut a, mut b) = (dqk_benches::rng(7), dqk_benches::rng(7));
+/// assert_eq!(a.random::<u64>(), b.random::<u64>());
+/// ```
+#[must_use]
+pub fn rng(seed: u64) -> Pcg64 {
+    Pcg64::seed_from_u64(seed)
+}
+
+/// One joint vector uniform in [−π, π)⁶ drawn from `rng`.
+///
+/// ```
+/// let q = dqk_benches::joint_vector(&mut dqk_benches::rng(1));
+/// assert!(q.iter().all(|x| (-std::f64::consts::PI..std::f64::consts::PI).contains(x)));
+/// ```
+#[must_use]
+pub fn joint_vector(rng: &mut Pcg64) -> [f64; 6] {
+    std::array::from_fn(|_| rng.random_range(-PI..PI))
+}
+
+/// `n` joint vectors uniform in [−π, π)⁶ from [`rng`]`(seed)`.
 ///
 /// ```
 /// let qs = dqk_benches::joint_vectors(4, 1);
 /// assert_eq!(qs.len(), 4);
+/// assert_eq!(qs, dqk_benches::joint_vectors(4, 1));
 /// assert!(qs.iter().flatten().all(|q| q.abs() <= std::f64::consts::PI));
 /// ```
 #[must_use]
 pub fn joint_vectors(n: usize, seed: u64) -> Vec<[f64; 6]> {
-    let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    (0..n)
-        .map(|_| std::array::from_fn(|_| (next() * 2.0 - 1.0) * PI))
-        .collect()
+    let mut rng = rng(seed);
+    (0..n).map(|_| joint_vector(&mut rng)).collect()
 }
 
 /// The exact UR5 solver (DH frames, `base` → `tool0`).
@@ -80,21 +99,13 @@ pub type QuatTrans = (Quaternion, [f64; 3]);
 /// ```
 #[must_use]
 pub fn transforms(n: usize, seed: u64) -> Vec<UnitDualQuaternion> {
-    let mut rng = chain::SplitMix64::new(seed);
+    let mut rng = rng(seed);
     (0..n)
         .map(|_| {
             loop {
-                let q = Quaternion::new(
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                );
-                let t = [
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                ];
+                let [w, x, y, z]: [f64; 4] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
+                let q = Quaternion::new(w, x, y, z);
+                let t: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
                 if q.norm() > 0.1
                     && let Some(unit) = q.normalize()
                 {
@@ -113,9 +124,9 @@ pub fn transforms(n: usize, seed: u64) -> Vec<UnitDualQuaternion> {
 /// ```
 #[must_use]
 pub fn points(n: usize, seed: u64) -> Vec<[f64; 3]> {
-    let mut rng = chain::SplitMix64::new(seed);
+    let mut rng = rng(seed);
     (0..n)
-        .map(|_| std::array::from_fn(|_| rng.uniform(-1.0, 1.0)))
+        .map(|_| std::array::from_fn(|_| rng.random_range(-1.0..1.0)))
         .collect()
 }
 

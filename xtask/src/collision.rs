@@ -3,10 +3,9 @@
 //! checked against the model's own collision geometry (`collide`, the shipped primitives of
 //! `robots/<model>.urdf`, adjacent links skipped).
 
-use std::f64::consts::PI;
 use std::path::Path;
 
-use chain::{Chain, SplitMix64};
+use chain::Chain;
 use collide::{CollisionModel, MeshMode, PackageMap};
 use indicatif::ProgressBar;
 use ur_analytic::{UrGeometry, UrSolver};
@@ -43,7 +42,7 @@ fn model(
     let collision =
         CollisionModel::from_urdf_file(&path, &arm, &PackageMap::new(), MeshMode::Exact)?;
     let solver = UrSolver::from_chain(&arm)?;
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = dqk_benches::rng(seed);
     let mut scratch = collision.scratch();
     let mut stats = CollisionStats {
         model: name,
@@ -55,7 +54,7 @@ fn model(
         generator_free: 0,
     };
     for _ in 0..poses {
-        let q: [f64; 6] = std::array::from_fn(|_| rng.uniform(-PI, PI));
+        let q = dqk_benches::joint_vector(&mut rng);
         let pose = arm.fk(&q)?;
         let sols = solver.solve(&pose);
         let branches: Vec<[f64; 6]> = sols.iter().map(|s| s.joints).collect();
@@ -107,7 +106,7 @@ impl Ur5SelfBench {
         let arm = Chain::from_urdf_file(&path, Some("base"), Some("tool0"))?;
         let model =
             CollisionModel::from_urdf_file(&path, &arm, &PackageMap::new(), MeshMode::Exact)?;
-        let mut rng = SplitMix64::new(2024);
+        let mut rng = dqk_benches::rng(2024);
         let mut scratch = model.scratch();
         let mut configs = Vec::with_capacity(256);
         // Free configurations are common (about half of random ones); the cap only guards
@@ -116,7 +115,7 @@ impl Ur5SelfBench {
             if configs.len() == 256 {
                 break;
             }
-            let q: [f64; 6] = std::array::from_fn(|_| (rng.next_f64() - 0.5) * 2.0 * PI);
+            let q = dqk_benches::joint_vector(&mut rng);
             if model.collides(&q, &mut scratch)?.is_none() {
                 configs.push(q);
             }

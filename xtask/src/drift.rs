@@ -6,6 +6,7 @@
 use dq_core::{Quaternion, UnitDualQuaternion};
 use dqk_benches::{self as fx, Matrix3x4, QuatTrans};
 use nalgebra::Matrix4;
+use rand::RngExt;
 
 /// The screw composed with itself: unit axis direction, a point on the axis, angle per
 /// step (rad) and slide per step (m). These f64 values are taken as exact.
@@ -285,19 +286,19 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// uniform on the sphere, point in [−0.5, 0.5)³ m, angle in [0.1, 3) rad, slide in
 /// [−2, 2) mm per step).
 pub fn screws(count: usize, seed: u64) -> Vec<ScrewStep> {
-    let mut rng = chain::SplitMix64::new(seed);
+    let mut rng = dqk_benches::rng(seed);
     let mut out = vec![STEP];
     while out.len() < count {
-        let v: [f64; 3] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let v: [f64; 3] = std::array::from_fn(|_| rng.random_range(-1.0..1.0));
         let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         if !(0.1..=1.0).contains(&n) {
             continue;
         }
         out.push(ScrewStep {
             axis: [v[0] / n, v[1] / n, v[2] / n],
-            point: std::array::from_fn(|_| rng.uniform(-0.5, 0.5)),
-            angle: rng.uniform(0.1, 3.0),
-            slide: rng.uniform(-2e-3, 2e-3),
+            point: std::array::from_fn(|_| rng.random_range(-0.5..0.5)),
+            angle: rng.random_range(0.1..3.0),
+            slide: rng.random_range(-2e-3..2e-3),
         });
     }
     out.truncate(count.max(1));

@@ -2,10 +2,9 @@
 //! same chain (`Chain::fk` vs `Chain::fk_matrix`), on the nine URDFs of `robots/`
 //! (`base` → `tool0`), over random joint vectors.
 
-use std::f64::consts::PI;
 use std::path::Path;
 
-use chain::{Chain, SplitMix64};
+use chain::Chain;
 use rayon::prelude::*;
 use ur_analytic::UrGeometry;
 
@@ -34,11 +33,10 @@ fn compare(
     samples: usize,
     seed: u64,
 ) -> Result<FkAgreement, ReportError> {
-    let mut rng = SplitMix64::new(seed);
-    let mut q = [0.0; 6];
+    let mut rng = dqk_benches::rng(seed);
     let (mut max_t, mut sum_t, mut max_r, mut sum_r) = (0.0f64, 0.0, 0.0f64, 0.0);
     for _ in 0..samples {
-        q.iter_mut().for_each(|x| *x = rng.uniform(-PI, PI));
+        let q = dqk_benches::joint_vector(&mut rng);
         let dq = arm.fk(&q)?;
         let m = arm.fk_matrix(&q)?;
         let t = dq.translation();

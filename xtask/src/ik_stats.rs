@@ -3,10 +3,10 @@
 //! residual through the matrix FK), and the generic numerical IK of `chain` on a subset of
 //! the same poses.
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 use std::time::Instant;
 
-use chain::{NumericIk, SplitMix64};
+use chain::NumericIk;
 use dq_core::UnitDualQuaternion;
 use indicatif::ProgressBar;
 use ur_analytic::{MAX_SOLUTIONS, UrGeometry, UrSolver};
@@ -110,10 +110,7 @@ fn model(
 ) -> Result<IkModel, ReportError> {
     let solver = UrSolver::new(geometry)?;
     let arm = dqk_benches::ur_dh_chain(&geometry)?;
-    let mut rng = SplitMix64::new(seed);
-    let joints: Vec<[f64; 6]> = (0..poses)
-        .map(|_| std::array::from_fn(|_| rng.uniform(-PI, PI)))
-        .collect();
+    let joints = dqk_benches::joint_vectors(poses, seed);
     let targets: Vec<UnitDualQuaternion> = joints.iter().map(|q| solver.fk(q)).collect();
 
     // Timing pass (results only through black_box, nothing stored), then the stats pass.

@@ -1,10 +1,9 @@
 //! Section 2 of the report: every criterion bench ID timed in one run with the report's own
 //! loop, on the same fixtures and through the same functions as `benches/`.
 
-use std::f64::consts::PI;
 use std::hint::black_box;
 
-use chain::{NumericIk, SplitMix64};
+use chain::NumericIk;
 use dq_core::UnitDualQuaternion;
 use dqk_benches as fx;
 use indicatif::ProgressBar;
@@ -263,10 +262,7 @@ fn run_once(
             spread: per_batch.spread,
         },
     );
-    let mut rng = SplitMix64::new(1);
-    let joints: Vec<[f64; 6]> = (0..n)
-        .map(|_| std::array::from_fn(|_| rng.uniform(-PI, PI)))
-        .collect();
+    let joints = dqk_benches::joint_vectors(n, 1);
     let numeric_targets = joints
         .iter()
         .map(|q| arm.fk(q))
