@@ -234,3 +234,35 @@ fn bad_locks_are_refused_with_their_reason() {
         0
     );
 }
+
+#[test]
+fn joints_run_against_their_urdf_direction_lock_with_their_urdf_value() {
+    // tool0 → base_link runs every joint from its URDF child to its parent.
+    let back = Chain::from_urdf_str(&ur_urdf(UR5), Some("tool0"), Some("base_link")).unwrap();
+    assert!(back.joints().iter().all(|j| j.is_reversed()));
+    let held = back
+        .with_locked_joints(&[("wrist_2_joint", 0.4), ("shoulder_lift_joint", -1.3)])
+        .unwrap();
+    let names: Vec<&str> = held.joints().iter().map(|j| j.name()).collect();
+    assert_eq!(
+        names,
+        [
+            "wrist_3_joint",
+            "wrist_1_joint",
+            "elbow_joint",
+            "shoulder_pan_joint"
+        ]
+    );
+    let free = [0.7, -0.2, 1.9, 0.1];
+    let full = [0.7, 0.4, -0.2, 1.9, -1.3, 0.1];
+    assert!(dq_gap(held.fk(&free).unwrap(), back.fk(&full).unwrap()) <= 1e-14);
+    // And the reversed chain is the inverse of the forward one at the same URDF values.
+    let forward = ur5_urdf();
+    let forward_q: Vec<f64> = full.iter().rev().copied().collect();
+    assert!(
+        dq_gap(
+            held.fk(&free).unwrap(),
+            forward.fk(&forward_q).unwrap().inverse()
+        ) <= 1e-14
+    );
+}
