@@ -36,13 +36,14 @@ const DAMPING_GROW: f64 = 10.0;
 /// Stall test: every `STALL_WINDOW` steps the cost `|e|²` must have fallen below
 /// `STALL_RATIO` times its value at the previous check, or the attempt restarts. Near a
 /// solution the iteration converges quadratically, so this only ends attempts that creep
-/// toward a local minimum (it cut the UR5 benchmark from 24 to 19.5 iterations per solve).
+/// toward a local minimum, which saves iterations on the UR5 benchmark.
 const STALL_WINDOW: usize = 10;
 const STALL_RATIO: f64 = 0.5;
 /// A failed attempt that ended with `|e|² <` this (errors below ≈ 3 mm / 3 mrad) was close:
 /// every other restart then starts near it, displaced in each joint by up to
-/// `KICK_FRACTION` of the joint's seed range (≈ 0.13 rad for a ±π joint). Without it, a
-/// target within 1e-4 rad of a wrist singularity fails about once in 10⁵ UR5 poses.
+/// `KICK_FRACTION` of the joint's seed range (≈ 0.13 rad for a ±π joint). Without it, targets
+/// very near a wrist singularity are occasionally missed: the iterates settle onto the
+/// singular configuration itself.
 const NEAR_COST: f64 = 1e-5;
 const KICK_FRACTION: f64 = 0.02;
 /// Range of random seeds for a joint without (finite) limits: revolute joints draw from

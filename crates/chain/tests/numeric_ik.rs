@@ -104,8 +104,8 @@ fn solve_checked(
 }
 
 proptest! {
-    // Convergence of a numerical solver is a rate, not a certainty (≈ 99.998 % on random UR5
-    // poses, see examples/numeric_ik_rate.rs): these cases are drawn from a fixed seed so the
+    // Convergence of a numerical solver is a rate, not a certainty (examples/numeric_ik_rate.rs
+    // measures it on random UR5 poses): these cases are drawn from a fixed seed so the
     // suite is deterministic; every answer, converged or not, is checked by `solve_checked`.
     #![proptest_config(ProptestConfig {
         rng_seed: proptest::test_runner::RngSeed::Fixed(20_261_214),
