@@ -1,12 +1,15 @@
 //! Shared fixtures of the chain integration tests: UR geometry, URDF text, comparisons.
 #![allow(dead_code)]
 
+pub mod random_urdf;
+
 use chain::{Chain, DhConvention, DhJoint};
 use dq_core::UnitDualQuaternion;
 use nalgebra::Matrix4;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// UR's published DH parameters (docs/ARCHITECTURE.md §4): name, d1, a2, a3, d4, d5, d6.
+/// UR's published DH parameters (Universal Robots' "DH parameters for calculations of
+/// kinematics and dynamics"): name, d1, a2, a3, d4, d5, d6.
 pub const UR_MODELS: [(&str, [f64; 6]); 9] = [
     (
         "ur3",
@@ -211,4 +214,25 @@ pub fn dq_gap(a: UnitDualQuaternion, b: UnitDualQuaternion) -> f64 {
             .fold(0.0, f64::max)
     };
     gap(1.0).min(gap(-1.0))
+}
+
+/// A 7-DOF anthropomorphic arm (spherical shoulder and wrist, iiwa-like proportions).
+pub fn seven_dof() -> Chain {
+    let h = std::f64::consts::FRAC_PI_2;
+    let limits = [2.96, 2.09, 2.96, 2.09, 2.96, 2.09, 3.05];
+    let rows = [
+        (0.34, -h),
+        (0.0, h),
+        (0.40, h),
+        (0.0, -h),
+        (0.40, -h),
+        (0.0, h),
+        (0.126, 0.0),
+    ];
+    let rows: Vec<DhJoint> = rows
+        .iter()
+        .zip(limits)
+        .map(|(&(d, alpha), l)| DhJoint::revolute(d, 0.0, alpha, 0.0).with_limits(-l, l))
+        .collect();
+    Chain::from_dh(DhConvention::Standard, &rows).unwrap()
 }
