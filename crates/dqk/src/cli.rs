@@ -4,14 +4,16 @@ use std::io::{BufRead, Write};
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::check::{CheckTask, ModelSource};
+use std::sync::Arc;
+
+use crate::check::CheckTask;
 use crate::error::CliError;
 use crate::fk::FkTask;
 use crate::ik::{IkOptions, IkTask, NumericTask};
 use crate::jsonl::{self, Format, LineTask};
-use crate::path::{PathOptions, PathOutput, parse_path_pose, plan};
-use crate::pose::{parse_numbers, parse_pose, parse_pose_ur};
-use ur_analytic::UrSolver;
+use crate::path::{PathOptions, PathOutput, parse_path_pose};
+use crate::pose::{parse_numbers, parse_pose, parse_pose_ur, pose_from_rotation_vector};
+use crate::robot::{IkSolver, Robot, RobotBuilder, RobotError};
 
 /// `dqk`: forward and inverse kinematics of robot arms, with dual quaternions.
 #[derive(Debug, Parser)]
@@ -74,6 +76,11 @@ struct RobotArgs {
     /// of ROS_PACKAGE_PATH), e.g. `--package ur_description=/opt/ros/share/ur_description`.
     #[arg(long, value_name = "NAME=DIR", value_parser = parse_package)]
     package: Vec<(String, std::path::PathBuf)>,
+    /// Tool centre point relative to the tip link, as a UR controller sets it: translation
+    /// (m) and rotation vector (rad); poses in and out are then the TCP's, e.g.
+    /// `--tcp 0,0,0.15,0,0,0`.
+    #[arg(long, value_name = "x,y,z,rx,ry,rz", allow_hyphen_values = true)]
+    tcp: Option<String>,
 }
 
 /// Parses `--package NAME=DIR`.
@@ -89,8 +96,63 @@ fn parse_package(text: &str) -> Result<(String, std::path::PathBuf), String> {
 }
 
 impl RobotArgs {
-    fn load(&self) -> Result<chain::Chain, CliError> {
-        crate::robot::load(&self.robot, self.base.as_deref(), self.tip.as_deref())
+    /// The builder of the robot these arguments name (collision settings not yet applied).
+    fn builder(&self) -> Result<RobotBuilder, CliError> {
+        let mut builder = Robot::builder(&self.robot);
+        if let Some(base) = &self.base {
+            builder = builder.base(base);
+        }
+        if let Some(tip) = &self.tip {
+            builder = builder.tip(tip);
+        }
+        for (name, dir) in &self.package {
+            builder = builder.package(name, dir.clone());
+        }
+        if let Some(text) = &self.tcp {
+            builder = builder.tcp(parse_tcp(text).map_err(CliError::Usage)?);
+        }
+        Ok(builder)
+    }
+
+    /// Builds the robot.
+    fn build(&self, builder: RobotBuilder) -> Result<Arc<Robot>, CliError> {
+        builder
+            .build()
+            .map(Arc::new)
+            .map_err(|e| self.usage(&e))
+    }
+
+    /// Loads the robot without collision settings.
+    fn load(&self) -> Result<Arc<Robot>, CliError> {
+        self.build(self.builder()?)
+    }
+
+    /// A robot error as a usage error naming the flag at fault.
+    fn usage(&self, e: &RobotError) -> CliError {
+        CliError::Usage(match e {
+            RobotError::UnknownRobot { .. } | RobotError::File { .. } => format!("--robot: {e}"),
+            RobotError::Chain(_) | RobotError::Collision(_) => {
+                format!("--robot {}: {e}", self.robot)
+            }
+            RobotError::Srdf { .. } | RobotError::Floor { .. } | RobotError::NotRigid { .. } => {
+                format!("--{e}")
+            }
+            _ => e.to_string(),
+        })
+    }
+}
+
+/// Parses `--tcp x,y,z,rx,ry,rz`.
+fn parse_tcp(text: &str) -> Result<dq_core::UnitDualQuaternion, String> {
+    let v = parse_numbers(text, "--tcp")?;
+    match v.as_slice() {
+        &[x, y, z, rx, ry, rz] => {
+            pose_from_rotation_vector([x, y, z], [rx, ry, rz]).map_err(|e| format!("--tcp: {e}"))
+        }
+        _ => Err(format!(
+            "--tcp: expected 6 numbers x,y,z,rx,ry,rz (metres, rotation vector), got {}",
+            v.len()
+        )),
     }
 }
 
@@ -181,19 +243,16 @@ struct CollisionArgs {
 }
 
 impl CollisionArgs {
-    fn build(
-        &self,
-        robot: &RobotArgs,
-        chain: &chain::Chain,
-    ) -> Result<collide::CollisionModel, CliError> {
-        ModelSource {
-            robot: robot.robot.clone(),
-            packages: robot.package.clone(),
-            mesh: self.mesh,
-            srdf: self.srdf.clone(),
-            floor: self.floor,
+    /// The builder with these collision settings.
+    fn apply(&self, mut builder: RobotBuilder) -> RobotBuilder {
+        builder = builder.mesh(self.mesh);
+        if let Some(srdf) = &self.srdf {
+            builder = builder.srdf_file(srdf.clone());
         }
-        .build(chain)
+        if let Some(z) = self.floor {
+            builder = builder.floor(z);
+        }
+        builder
     }
 }
 
@@ -380,8 +439,8 @@ fn run_fk(
     stdout: &mut dyn Write,
     stderr: &mut dyn Write,
 ) -> Result<u8, CliError> {
-    let chain = args.robot.load()?;
-    let mut task = FkTask::new(chain, args.ur).with_dual_quaternion(args.dq);
+    let robot = args.robot.load()?;
+    let mut task = FkTask::new(robot, args.ur).with_dual_quaternion(args.dq);
     let format = format_of(args.text);
     if let Some(joints) = &args.joints {
         let q = parse_numbers(joints, "--joints").map_err(CliError::Usage)?;
@@ -422,7 +481,8 @@ fn run_ik(
         (None, Some(p)) => Some(parse_pose_ur(p).map_err(CliError::Usage)?),
         (None, None) => None,
     };
-    let chain = args.robot.load()?;
+    let robot_args = &args.robot;
+    let robot = robot_args.build(args.collision.apply(robot_args.builder()?))?;
     let options = IkOptions {
         seed,
         nearest: args.nearest,
@@ -430,15 +490,19 @@ fn run_ik(
         ur_input: args.ur,
     };
     let format = format_of(args.text);
-    let usage = |e: String| CliError::Usage(format!("--robot {}: {e}", args.robot.robot));
+    let usage = |e: String| CliError::Usage(format!("--robot {}: {e}", robot_args.robot));
     let model = if args.collision_free {
-        Some(args.collision.build(&args.robot, &chain)?)
+        Some(
+            robot
+                .shared_collision_model()
+                .map_err(|e| robot_args.usage(&e))?,
+        )
     } else {
         None
     };
-    match UrSolver::from_chain(&chain) {
-        Ok(_) => {
-            let mut task = IkTask::new(&chain, options).map_err(usage)?;
+    match robot.solver() {
+        IkSolver::Ur(_) => {
+            let mut task = IkTask::new(robot, options).map_err(usage)?;
             if let Some(model) = model {
                 task = task.with_collision_model(model);
             }
@@ -456,8 +520,8 @@ fn run_ik(
                 format,
             )
         }
-        Err(_) => {
-            let mut task = NumericTask::new(chain, options).map_err(usage)?;
+        IkSolver::Numeric(_) => {
+            let mut task = NumericTask::new(robot, options).map_err(usage)?;
             if let Some(model) = model {
                 task = task.with_collision_model(model);
             }
@@ -488,12 +552,15 @@ fn run_check(
         Some(joints) => Some(parse_numbers(joints, "--joints").map_err(CliError::Usage)?),
         None => None,
     };
-    let chain = args.robot.load()?;
-    let model = args.collision.build(&args.robot, &chain)?;
+    let robot_args = &args.robot;
+    let robot = robot_args.build(args.collision.apply(robot_args.builder()?))?;
+    let model = robot
+        .shared_collision_model()
+        .map_err(|e| robot_args.usage(&e))?;
     let mut task = CheckTask::new(model);
     let format = format_of(args.text);
     if let Some(q) = one_shot {
-        task.check(&q).map_err(|e| joints_usage(&e, &chain))?;
+        task.check(&q).map_err(|e| joints_usage(&e, robot.chain()))?;
         jsonl::write_one(&task, stdout, format)?;
         return Ok(0);
     }
@@ -508,8 +575,8 @@ fn run_check(
 }
 
 fn run_info(args: &InfoArgs, stdout: &mut dyn Write) -> Result<u8, CliError> {
-    let chain = args.robot.load()?;
-    let info = crate::info::ChainInfo::new(&args.robot.robot, &chain);
+    let robot = args.robot.load()?;
+    let info = crate::info::ChainInfo::new(&robot);
     let mut out = Vec::with_capacity(4096);
     if args.text {
         info.write_text(&mut out)
@@ -545,7 +612,8 @@ fn run_path(args: &PathArgs, stdout: &mut dyn Write) -> Result<u8, CliError> {
             args.blend
         )));
     }
-    let chain = args.robot.load()?;
+    let robot = args.robot.load()?;
+    let chain = robot.chain();
     if args.urscript && chain.dof() != 6 {
         return Err(CliError::Usage(format!(
             "--urscript: a UR program moves six joints; the chain {} -> {} has {}",
@@ -559,7 +627,13 @@ fn run_path(args: &PathArgs, stdout: &mut dyn Write) -> Result<u8, CliError> {
         seed,
         max_step: args.max_step,
     };
-    let path = plan(&chain, &from, &to, &options).map_err(CliError::Usage)?;
+    let path = robot.path(&from, &to, &options).map_err(|e| match e {
+        RobotError::InvalidOption {
+            name: "robot",
+            message,
+        } => CliError::Usage(message),
+        _ => CliError::Usage(format!("--{e}")),
+    })?;
     let format = if args.urscript {
         PathOutput::UrScript {
             acceleration: args.acceleration,

@@ -4,13 +4,6 @@
 ///
 /// Errors on single input lines of `--input` never become a `CliError`: they are answered
 /// as `{"error":"..."}` on their own output line, and the run ends with exit code 1.
-///
-/// ```
-/// use dqk::error::CliError;
-/// let e = CliError::Usage("--joints: expected 6 joint values, got 5".into());
-/// assert_eq!(e.exit_code(), 2);
-/// assert_eq!(e.to_string(), "--joints: expected 6 joint values, got 5");
-/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
     /// The command line asks for something that cannot be done as written (a value that
@@ -33,11 +26,6 @@ pub enum CliError {
 
 impl CliError {
     /// The process exit code: 2 for [`CliError::Usage`], 1 otherwise.
-    ///
-    /// ```
-    /// use dqk::error::CliError;
-    /// assert_eq!(CliError::Failed("no".into()).exit_code(), 1);
-    /// ```
     #[must_use]
     pub fn exit_code(&self) -> u8 {
         match self {

@@ -2,10 +2,13 @@
 
 use std::io::Write;
 
+use std::sync::Arc;
+
 use chain::Chain;
 use dq_core::UnitDualQuaternion;
 
 use crate::jsonl::LineTask;
+use crate::robot::Robot;
 use crate::pose::{JointsLine, rotation_vector};
 
 /// Column width and decimals of the text tables.
@@ -14,22 +17,9 @@ pub(crate) const DECIMALS: usize = 9;
 
 /// The forward-kinematics task: a chain, the last pose computed, and whether to add the
 /// UR form `pose_ur` to the answer.
-///
-/// ```
-/// use dqk::fk::FkTask;
-/// use dqk::jsonl::LineTask;
-/// let mut task = FkTask::new(dqk::robot::load("ur5", None, None).unwrap(), false);
-/// task.compute(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap();
-/// assert!((task.pose().translation()[0] + 0.588803324).abs() < 1e-9);
-/// assert_eq!(task.compute(&[0.0; 5]).unwrap_err(), "joints: expected 6 values, got 5");
-/// let mut out = Vec::new();
-/// task.answer_line(r#"{"joints":[0,0,0,0,0,0],"note":"ignored"}"#).unwrap();
-/// task.write_json(&mut out).unwrap();
-/// assert!(String::from_utf8(out).unwrap().starts_with(r#"{"translation":["#));
-/// ```
 #[derive(Clone, Debug)]
 pub struct FkTask {
-    chain: Chain,
+    robot: Arc<Robot>,
     with_ur: bool,
     with_dual_quaternion: bool,
     pose: UnitDualQuaternion,
@@ -37,15 +27,10 @@ pub struct FkTask {
 
 impl FkTask {
     /// A task for `chain`; `with_ur` adds `"pose_ur":[x,y,z,rx,ry,rz]` to the answers.
-    ///
-    /// ```
-    /// let task = dqk::fk::FkTask::new(dqk::robot::load("ur3", None, None).unwrap(), true);
-    /// assert_eq!(task.pose(), dq_core::UnitDualQuaternion::IDENTITY);
-    /// ```
     #[must_use]
-    pub fn new(chain: Chain, with_ur: bool) -> Self {
+    pub fn new(robot: Arc<Robot>, with_ur: bool) -> Self {
         Self {
-            chain,
+            robot,
             with_ur,
             with_dual_quaternion: false,
             pose: UnitDualQuaternion::IDENTITY,
@@ -55,19 +40,6 @@ impl FkTask {
     /// The same task, adding `"dual_quaternion":[rw,rx,ry,rz,dw,dx,dy,dz]` (the eight
     /// coefficients, sign chosen with `rw ≥ 0`) to the answers when `on` — the form
     /// `dqk ik --input` reads back.
-    ///
-    /// ```
-    /// use dqk::jsonl::LineTask;
-    /// let arm = dqk::robot::load("ur3", None, None).unwrap();
-    /// let mut task = dqk::fk::FkTask::new(arm, false).with_dual_quaternion(true);
-    /// task.compute(&[0.0; 6]).unwrap();
-    /// let mut out = Vec::new();
-    /// task.write_json(&mut out).unwrap();
-    /// let answer: serde_json::Value = serde_json::from_slice(&out).unwrap();
-    /// let coefficients: Vec<f64> = serde_json::from_value(answer["dual_quaternion"].clone()).unwrap();
-    /// let back = dqk::pose::pose_from_dual_quaternion(coefficients.try_into().unwrap()).unwrap();
-    /// assert!(back.distance(task.pose()).1 < 1e-15);
-    /// ```
     #[must_use]
     pub fn with_dual_quaternion(mut self, on: bool) -> Self {
         self.with_dual_quaternion = on;
@@ -78,40 +50,15 @@ impl FkTask {
     ///
     /// # Errors
     /// A message naming the expected and the given count, or the first non-finite value.
-    ///
-    /// ```
-    /// let mut task = dqk::fk::FkTask::new(dqk::robot::load("ur5", None, None).unwrap(), false);
-    /// assert!(task.compute(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0]).is_err());
-    /// ```
     pub fn compute(&mut self, joints: &[f64]) -> Result<(), String> {
-        crate::pose::expect_len(joints, self.chain.dof(), "joints")?;
-        if let Some(i) = joints.iter().position(|v| !v.is_finite()) {
-            return Err(format!("joints: value {} is not finite", i + 1));
-        }
-        self.pose = self.chain.fk(joints).map_err(|e| e.to_string())?;
+        self.pose = self.robot.fk(joints).map_err(|e| e.to_string())?;
         Ok(())
     }
 
-    /// The last pose computed.
-    ///
-    /// ```
-    /// let task = dqk::fk::FkTask::new(dqk::robot::load("ur5", None, None).unwrap(), false);
-    /// assert_eq!(task.pose().translation(), [0.0; 3]);
-    /// ```
-    #[must_use]
-    pub fn pose(&self) -> UnitDualQuaternion {
-        self.pose
-    }
-
     /// The chain the task evaluates.
-    ///
-    /// ```
-    /// let task = dqk::fk::FkTask::new(dqk::robot::load("ur5", None, None).unwrap(), false);
-    /// assert_eq!(task.chain().tip_link(), "tool0");
-    /// ```
     #[must_use]
     pub fn chain(&self) -> &Chain {
-        &self.chain
+        self.robot.chain()
     }
 }
 
@@ -187,8 +134,8 @@ impl LineTask for FkTask {
         writeln!(
             out,
             "# fk {} -> {} (metres; quaternion w x y z{})",
-            self.chain.base_link(),
-            self.chain.tip_link(),
+            self.robot.chain().base_link(),
+            self.robot.chain().tip_link(),
             if self.with_ur {
                 "; rotation vector rx ry rz, radians"
             } else {

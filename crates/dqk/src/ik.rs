@@ -4,21 +4,17 @@ use std::io::Write;
 
 use std::sync::Arc;
 
-use chain::Chain;
 use collide::{CollisionModel, Scratch, Verdict};
 use dq_core::UnitDualQuaternion;
-use ur_analytic::{IkSolution, IkSolutions, Sign, SolvePath, Unreachable, UrSolver};
+use ur_analytic::{IkSolution, Sign, Unreachable, UrSolver};
+
+use crate::robot::{IkSolver, Robot, Solutions};
 
 use crate::fk::{write_columns, write_titles};
 use crate::jsonl::LineTask;
 use crate::pose::{expect_len, parse_pose_line};
 
 /// What an `ik` run asks for besides the pose.
-///
-/// ```
-/// let o = dqk::ik::IkOptions::default();
-/// assert!(o.seed.is_none() && !o.nearest && !o.all_turns && !o.ur_input);
-/// ```
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct IkOptions {
     /// `--seed`: for the closed form (six values) sort the solutions by joint distance to
@@ -37,24 +33,14 @@ pub struct IkOptions {
 
 /// The inverse-kinematics task: the solver built once for the chain, the options, and the
 /// last answer.
-///
-/// ```
-/// use dqk::ik::{IkOptions, IkTask};
-/// let chain = dqk::robot::load("ur5", None, None).unwrap();
-/// let pose = chain.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap();
-/// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap();
-/// task.solve(&pose);
-/// assert_eq!(task.solutions().len(), 8);
-/// ```
 #[derive(Clone, Debug)]
 pub struct IkTask {
+    robot: Arc<Robot>,
     solver: UrSolver,
     options: IkOptions,
     seed: Option<[f64; 6]>,
-    /// The answer when it is at most eight solutions (no heap).
-    closed: IkSolutions,
-    /// The answer with `--all-turns`.
-    turns: Vec<IkSolution>,
+    /// The answer (its storage kept from pose to pose).
+    answer: Vec<IkSolution>,
     reason: Option<Unreachable>,
     /// `--collision-free`: the model, and the solutions it rejected.
     collision: Option<CollisionFilter>,
@@ -78,10 +64,10 @@ impl core::fmt::Debug for CollisionFilter {
 }
 
 impl CollisionFilter {
-    fn new(model: CollisionModel) -> Self {
+    fn new(model: Arc<CollisionModel>) -> Self {
         Self {
             scratch: model.scratch(),
-            model: Arc::new(model),
+            model,
             rejected: Vec::new(),
         }
     }
@@ -138,24 +124,18 @@ impl IkTask {
     /// A message saying why no closed form applies (the recognition's reason), when the
     /// chain is not a UR-type arm (use [`NumericTask`] then), or that `--seed` does not
     /// have six values.
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// let wrist = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
-    /// let err = IkTask::new(&wrist, IkOptions::default()).unwrap_err();
-    /// assert!(err.contains("has 5 moving joints"));
-    /// let seeded = IkOptions { seed: Some(vec![0.0; 5]), ..IkOptions::default() };
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// assert!(IkTask::new(&chain, seeded).unwrap_err().contains("expected 6 values"));
-    /// ```
-    pub fn new(chain: &Chain, options: IkOptions) -> Result<Self, String> {
-        let solver = UrSolver::from_chain(chain).map_err(|e| {
-            format!(
-                "no closed-form IK applies to {} -> {}: {e}",
-                chain.base_link(),
-                chain.tip_link()
-            )
-        })?;
+    pub fn new(robot: Arc<Robot>, options: IkOptions) -> Result<Self, String> {
+        let solver = match robot.solver() {
+            IkSolver::Ur(solver) => UrSolver::clone(solver),
+            IkSolver::Numeric(_) => {
+                return Err(format!(
+                    "no closed-form IK applies to {} -> {}: {}",
+                    robot.chain().base_link(),
+                    robot.chain().tip_link(),
+                    robot.solver_reason()
+                ));
+            }
+        };
         let seed = match &options.seed {
             Some(values) => {
                 expect_len(values, 6, "--seed")?;
@@ -166,11 +146,11 @@ impl IkTask {
             None => None,
         };
         Ok(Self {
+            robot,
             solver,
             options,
             seed,
-            closed: IkSolutions::new(),
-            turns: Vec::new(),
+            answer: Vec::new(),
             reason: None,
             collision: None,
         })
@@ -180,30 +160,14 @@ impl IkTask {
     /// solution is checked against `model` (2π variants share their branch's verdict) and
     /// the rejected ones are listed with the pair that collided. With `--nearest`, the
     /// nearest free solution is answered.
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// let model = dqk::check::ModelSource { robot: "ur5".into(), ..Default::default() }
-    ///     .build(&chain).unwrap();
-    /// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap().with_collision_model(model);
-    /// task.solve(&chain.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap());
-    /// assert_eq!(task.solutions().len() + task.rejected().len(), 8);
-    /// ```
     #[must_use]
-    pub fn with_collision_model(mut self, model: CollisionModel) -> Self {
+    pub fn with_collision_model(mut self, model: Arc<CollisionModel>) -> Self {
         self.collision = Some(CollisionFilter::new(model));
         self
     }
 
     /// The solutions of the last pose that `--collision-free` rejected, each with the
     /// names of the pair that collided (empty without a collision model).
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// assert!(IkTask::new(&chain, IkOptions::default()).unwrap().rejected().is_empty());
-    /// ```
     #[must_use]
     pub fn rejected(&self) -> &[(Vec<f64>, [String; 2])] {
         self.collision
@@ -213,129 +177,74 @@ impl IkTask {
 
     /// Which solver answers: `"closed-form"` (exact UR geometry) or `"closed-form+refined"`
     /// (UR-like arm whose constants differ from the ideal geometry).
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// let task = IkTask::new(&chain, IkOptions::default()).unwrap();
-    /// assert!(task.solver_name().starts_with("closed-form"));
-    /// ```
     #[must_use]
     pub fn solver_name(&self) -> &'static str {
-        match self.solver.path() {
-            SolvePath::Exact => "closed-form",
-            SolvePath::Refined => "closed-form+refined",
-        }
+        self.robot.solver().name()
     }
 
     /// Solves `pose` (chain base → chain tip) under the task's options; read the answer
     /// with [`IkTask::solutions`] and [`IkTask::reason`].
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// use dq_core::{Quaternion, UnitDualQuaternion};
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap();
-    /// task.solve(&UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [9.0, 0.0, 0.0]));
-    /// assert!(task.solutions().is_empty() && task.reason().is_some());
-    /// ```
     pub fn solve(&mut self, pose: &UnitDualQuaternion) {
+        let target = self.robot.chain_target(pose);
         let options = &self.options;
         let seed = self.seed.unwrap_or([0.0; 6]);
-        self.turns.clear();
+        self.answer.clear();
         if let Some(filter) = &mut self.collision {
             filter.rejected.clear();
         }
         if options.nearest && self.collision.is_none() {
-            self.closed = match self.solver.nearest(pose, &seed, &[1.0; 6]) {
+            match self.solver.nearest(&target, &seed, &[1.0; 6]) {
                 Some(best) => {
-                    let mut one = IkSolutions::new();
-                    one.push(best);
-                    one
+                    self.answer.push(best);
+                    self.reason = None;
                 }
                 // No solution: solve again only to learn why.
-                None => self.solver.solve_seeded(pose, &seed),
-            };
-            self.reason = self.closed.unreachable();
+                None => self.reason = self.solver.solve_seeded(&target, &seed).unreachable(),
+            }
             return;
         }
-        self.closed = match self.seed {
-            Some(seed) => self.solver.solve_seeded(pose, &seed),
-            None => self.solver.solve(pose),
+        let mut found = match self.seed {
+            Some(seed) => self.solver.solve_seeded(&target, &seed),
+            None => self.solver.solve(&target),
         };
-        self.reason = self.closed.unreachable();
+        self.reason = found.unreachable();
         if let Some(filter) = &mut self.collision {
             // One verdict per branch (its 2π variants put every link in the same place).
             let mut free = [false; ur_analytic::MAX_SOLUTIONS];
-            for (slot, s) in free.iter_mut().zip(self.closed.iter()) {
+            for (slot, s) in free.iter_mut().zip(found.iter()) {
                 *slot = filter.keep(&s.joints);
             }
             let mut index = 0;
-            self.closed.retain(|_| {
+            found.retain(|_| {
                 let keep = free.get(index).copied().unwrap_or(false);
                 index += 1;
                 keep
             });
             if options.nearest {
                 // The nearest free solution over every 2π variant within the limits.
-                let best = self
-                    .solver
-                    .all_turns(&self.closed)
-                    .into_iter()
-                    .min_by(|a, b| {
-                        distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
-                    });
-                self.closed = IkSolutions::new();
-                if let Some(best) = best {
-                    self.closed.push(best);
-                }
+                let best = self.solver.all_turns(&found).into_iter().min_by(|a, b| {
+                    distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
+                });
+                self.answer.extend(best);
                 return;
             }
         }
         if options.all_turns {
-            self.turns = self.solver.all_turns(&self.closed);
+            self.answer = self.solver.all_turns(&found);
+        } else {
+            self.answer.extend(found.iter().copied());
         }
         if let Some(seed) = self.seed {
-            let by_distance = |a: &IkSolution, b: &IkSolution| {
+            self.answer.sort_by(|a, b| {
                 distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
-            };
-            if options.all_turns {
-                self.turns.sort_by(by_distance);
-            } else {
-                self.closed.as_mut_slice().sort_by(by_distance);
-            }
+            });
         }
     }
 
     /// The solutions of the last [`IkTask::solve`].
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// let task = IkTask::new(&chain, IkOptions::default()).unwrap();
-    /// assert!(task.solutions().is_empty());
-    /// ```
     #[must_use]
     pub fn solutions(&self) -> &[IkSolution] {
-        if self.options.all_turns && !self.options.nearest {
-            &self.turns
-        } else {
-            self.closed.as_slice()
-        }
-    }
-
-    /// Why the last pose has no solution, when it has none.
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, IkTask};
-    /// let chain = dqk::robot::load("ur5", None, None).unwrap();
-    /// let mut task = IkTask::new(&chain, IkOptions::default()).unwrap();
-    /// task.solve(&chain.fk(&[0.3; 6]).unwrap());
-    /// assert!(task.reason().is_none());
-    /// ```
-    #[must_use]
-    pub fn reason(&self) -> Option<Unreachable> {
-        self.reason
+        &self.answer
     }
 
     /// Why the answer is empty: the solver's reason, or that every solution collides.
@@ -485,84 +394,50 @@ impl LineTask for IkTask {
 /// Inverse kinematics of any chain with the chain crate's generic numerical solver
 /// ([`chain::NumericIk`], damped least squares with restarts): one solution per pose, or
 /// none with the errors it reached. Used when no closed form applies.
-///
-/// ```
-/// use dqk::ik::{IkOptions, NumericTask};
-/// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap(); // 5 joints
-/// let target = arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5]).unwrap();
-/// let mut task = NumericTask::new(arm, IkOptions::default()).unwrap();
-/// task.solve(&target).unwrap();
-/// assert!(task.joints().is_some_and(|q| q.len() == 5));
-/// ```
 #[derive(Clone, Debug)]
 pub struct NumericTask {
-    chain: Chain,
-    solver: chain::NumericIk,
+    robot: Arc<Robot>,
     ur_input: bool,
-    initial: Vec<f64>,
-    joints: Vec<f64>,
-    report: Option<chain::NumericIkReport>,
+    seed: Option<Vec<f64>>,
+    answer: Solutions,
     collision: Option<CollisionFilter>,
 }
 
 impl NumericTask {
-    /// A numerical task for `chain`; `--seed` (one value per joint) is the starting point,
+    /// A numerical task for `robot`; `--seed` (one value per joint) is the starting point,
     /// else the zero vector (clamped into the limits by the solver).
     ///
     /// # Errors
     /// A message when the seed has the wrong length, when `--all-turns` is asked (it needs
     /// the closed form), or when the chain has more joints than the solver handles.
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, NumericTask};
-    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
-    /// let turns = IkOptions { all_turns: true, ..IkOptions::default() };
-    /// assert!(NumericTask::new(arm, turns).unwrap_err().contains("--all-turns"));
-    /// ```
-    pub fn new(chain: Chain, options: IkOptions) -> Result<Self, String> {
-        let n = chain.dof();
+    pub fn new(robot: Arc<Robot>, options: IkOptions) -> Result<Self, String> {
+        let n = robot.dof();
         if options.all_turns {
             return Err("--all-turns needs the closed-form solver (a UR-type arm)".to_owned());
         }
         if n > chain::NUMERIC_IK_MAX_DOF {
-            return Err(format!(
-                "the chain has {n} moving joints; the numerical solver handles at most {}",
-                chain::NUMERIC_IK_MAX_DOF
-            ));
-        }
-        let initial = match options.seed {
-            Some(seed) => {
-                expect_len(&seed, n, "--seed")?;
-                seed
+            return Err(crate::robot::RobotError::TooManyJoints {
+                dof: n,
+                max: chain::NUMERIC_IK_MAX_DOF,
             }
-            None => vec![0.0; n],
-        };
+            .to_string());
+        }
+        if let Some(seed) = &options.seed {
+            expect_len(seed, n, "--seed")?;
+        }
         Ok(Self {
-            chain,
-            solver: chain::NumericIk::default(),
+            robot,
             ur_input: options.ur_input,
-            joints: vec![0.0; n],
-            initial,
-            report: None,
+            seed: options.seed,
+            answer: Solutions::new(),
             collision: None,
         })
     }
 
     /// The same task rejecting a solution that collides (`--collision-free`); the
     /// rejected one is listed with the pair that collided.
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, NumericTask};
-    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
-    /// let model = dqk::check::ModelSource { robot: "ur5".into(), ..Default::default() }
-    ///     .build(&arm).unwrap();
-    /// let mut task = NumericTask::new(arm.clone(), IkOptions::default()).unwrap()
-    ///     .with_collision_model(model);
-    /// task.solve(&arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5]).unwrap()).unwrap();
-    /// assert!(task.joints().is_some());
-    /// ```
     #[must_use]
-    pub fn with_collision_model(mut self, model: CollisionModel) -> Self {
+    pub fn with_collision_model(mut self, model: Arc<CollisionModel>) -> Self {
         self.collision = Some(CollisionFilter::new(model));
         self
     }
@@ -570,49 +445,41 @@ impl NumericTask {
     /// Solves `pose` from the starting point.
     ///
     /// # Errors
-    /// The chain crate's error (it cannot occur for a task built by [`NumericTask::new`]).
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, NumericTask};
-    /// use dq_core::{Quaternion, UnitDualQuaternion};
-    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
-    /// let mut task = NumericTask::new(arm, IkOptions::default()).unwrap();
-    /// task.solve(&UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [9.0, 0.0, 0.0])).unwrap();
-    /// assert!(task.joints().is_none());
-    /// ```
+    /// The robot's error for a pose that is not a rigid transform.
     pub fn solve(&mut self, pose: &UnitDualQuaternion) -> Result<(), String> {
-        self.report = None;
-        let mut report = self
-            .solver
-            .solve(&self.chain, pose, &self.initial, &mut self.joints)
-            .map_err(|e| e.to_string())?;
+        match &self.seed {
+            Some(seed) => self.robot.ik_nearest_into(pose, seed, &mut self.answer),
+            None => self.robot.ik_into(pose, &mut self.answer),
+        }
+        .map_err(|e| e.to_string())?;
         if let Some(filter) = &mut self.collision {
             filter.rejected.clear();
-            if report.converged && !filter.keep(&self.joints) {
-                report.converged = false;
+            if let Some(found) = self.answer.as_slice().first() {
+                filter.keep(found.joints());
             }
         }
-        self.report = Some(report);
         Ok(())
     }
 
-    /// The solution of the last [`NumericTask::solve`], when it converged.
-    ///
-    /// ```
-    /// use dqk::ik::{IkOptions, NumericTask};
-    /// let arm = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
-    /// assert!(NumericTask::new(arm, IkOptions::default()).unwrap().joints().is_none());
-    /// ```
+    /// The solution of the last [`NumericTask::solve`], when it converged (and is free
+    /// with `--collision-free`).
     #[must_use]
     pub fn joints(&self) -> Option<&[f64]> {
-        self.report
-            .filter(|r| r.converged)
-            .map(|_| self.joints.as_slice())
+        if self.rejected_any() {
+            return None;
+        }
+        self.answer.as_slice().first().map(crate::Solution::joints)
+    }
+
+    fn rejected_any(&self) -> bool {
+        self.collision.as_ref().is_some_and(|f| !f.rejected.is_empty())
     }
 
     fn residual(&self) -> f64 {
-        self.report
-            .map_or(f64::NAN, |r| r.position_error.max(r.rotation_error))
+        self.answer
+            .as_slice()
+            .first()
+            .map_or(f64::NAN, crate::Solution::residual)
     }
 
     fn reason(&self) -> String {
@@ -622,12 +489,9 @@ impl NumericTask {
                 filter.rejected.len()
             );
         }
-        self.report.map_or_else(String::new, |r| {
-            format!(
-                "the numerical solver did not converge after {} restarts (best position error {:e} m, rotation error {:e} rad)",
-                r.restarts, r.position_error, r.rotation_error
-            )
-        })
+        self.answer
+            .reason()
+            .map_or_else(String::new, |r| r.to_string())
     }
 }
 
@@ -669,7 +533,7 @@ impl LineTask for NumericTask {
             write!(out, "{:>8}", "line")?;
         }
         write!(out, "{:>6}", "sol")?;
-        for i in 1..=self.chain.dof() {
+        for i in 1..=self.robot.dof() {
             write_titles(out, &[&format!("q{i}")])?;
         }
         writeln!(out, " {:>9}", "residual")

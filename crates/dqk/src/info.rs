@@ -2,25 +2,15 @@
 
 use std::io::Write;
 
-use chain::{Chain, JointKind};
+use chain::JointKind;
 use serde::Serialize;
-use ur_analytic::{SolvePath, UrGeometry, UrSolver};
+use ur_analytic::UrGeometry;
+
+use crate::robot::{IkSolver, Robot};
 
 use crate::fk::{write_columns, write_titles};
 
 /// A description of a chain: frames, joints, links and the IK solver `dqk ik` uses on it.
-///
-/// ```
-/// let arm = dqk::robot::load("ur5", None, None).unwrap();
-/// let info = dqk::info::ChainInfo::new("ur5", &arm);
-/// assert_eq!(info.ik.solver, "closed-form");
-/// assert_eq!(info.ik.model.as_deref(), Some("ur5"));
-/// assert_eq!(info.joints.len(), 6);
-/// let wrist = dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap();
-/// let info = dqk::info::ChainInfo::new("ur5", &wrist);
-/// assert_eq!(info.ik.solver, "numeric");
-/// assert!(info.ik.reason.contains("5 moving joints"));
-/// ```
 #[derive(Clone, Debug, Serialize)]
 pub struct ChainInfo {
     /// The `--robot` argument.
@@ -40,13 +30,6 @@ pub struct ChainInfo {
 }
 
 /// One moving joint of [`ChainInfo`].
-///
-/// ```
-/// let arm = dqk::robot::load("ur3", None, None).unwrap();
-/// let info = dqk::info::ChainInfo::new("ur3", &arm);
-/// assert_eq!(info.joints[5].kind, "continuous"); // UR3 wrist 3 has no limits
-/// assert!(info.joints[5].limits.is_none());
-/// ```
 #[derive(Clone, Debug, Serialize)]
 pub struct JointInfo {
     /// The URDF joint name.
@@ -63,12 +46,6 @@ pub struct JointInfo {
 }
 
 /// Which IK solver applies, and why.
-///
-/// ```
-/// let arm = dqk::robot::load("ur10e", None, None).unwrap();
-/// let ik = dqk::info::ChainInfo::new("ur10e", &arm).ik;
-/// assert_eq!(ik.geometry.unwrap()[1], -0.6127); // a2
-/// ```
 #[derive(Clone, Debug, Serialize)]
 pub struct SolverInfo {
     /// `closed-form` (exact UR geometry), `closed-form+refined` (UR-like arm whose
@@ -109,57 +86,27 @@ fn matching_model(geometry: &UrGeometry) -> Option<String> {
 }
 
 impl SolverInfo {
-    /// The solver `dqk ik` uses for `chain` (the same decision: [`UrSolver::from_chain`]).
-    ///
-    /// ```
-    /// let arm = dqk::robot::load("ur5", None, None).unwrap();
-    /// assert!(dqk::info::SolverInfo::of(&arm).reason.contains("UR-type"));
-    /// ```
+    /// The solver the robot chose, and why.
     #[must_use]
-    pub fn of(chain: &Chain) -> Self {
-        match UrSolver::from_chain(chain) {
-            Ok(solver) => {
-                let geometry = solver.geometry();
-                let (solver_name, why) = match solver.path() {
-                    SolvePath::Exact => (
-                        "closed-form",
-                        "UR-type arm (joints 2-4 parallel, 1 ⟂ 2, 5 ⟂ 4, 6 ⟂ 5, axes 1-2, 4-5, 5-6 intersecting) whose forward kinematics equals the ideal geometry: the closed form is exact",
-                    ),
-                    SolvePath::Refined => (
-                        "closed-form+refined",
-                        "UR-type arm within the recognition tolerance (10 mrad, 10 mm) whose forward kinematics differs from the nearest ideal geometry by more than 1e-12: closed-form answers refined by Newton steps on the true chain",
-                    ),
-                };
-                Self {
-                    solver: solver_name,
-                    reason: why.to_owned(),
-                    geometry: Some(geometry.to_array()),
-                    model: matching_model(&geometry),
-                }
-            }
-            Err(e) => Self {
-                solver: "numeric",
-                reason: format!(
-                    "no closed form: {e}; the generic numerical solver (damped least squares with restarts, one solution per pose) answers"
-                ),
-                geometry: None,
-                model: None,
-            },
+    pub fn of(robot: &Robot) -> Self {
+        let geometry = match robot.solver() {
+            IkSolver::Ur(solver) => Some(solver.geometry()),
+            IkSolver::Numeric(_) => None,
+        };
+        Self {
+            solver: robot.solver().name(),
+            reason: robot.solver_reason().to_owned(),
+            geometry: geometry.map(|g| g.to_array()),
+            model: geometry.as_ref().and_then(matching_model),
         }
     }
 }
 
 impl ChainInfo {
     /// Describes `chain`, loaded from the `--robot` argument `robot`.
-    ///
-    /// ```
-    /// let arm = dqk::robot::load("ur5", Some("base_link"), None).unwrap();
-    /// let info = dqk::info::ChainInfo::new("ur5", &arm);
-    /// assert_eq!((info.base.as_str(), info.tip.as_str()), ("base_link", "tool0"));
-    /// assert!(info.links.iter().any(|l| l == "flange"));
-    /// ```
     #[must_use]
-    pub fn new(robot: &str, chain: &Chain) -> Self {
+    pub fn new(robot: &Robot) -> Self {
+        let chain = robot.chain();
         let joints = chain
             .joints()
             .iter()
@@ -172,13 +119,13 @@ impl ChainInfo {
             })
             .collect();
         Self {
-            robot: robot.to_owned(),
+            robot: robot.name().to_owned(),
             base: chain.base_link().to_owned(),
             tip: chain.tip_link().to_owned(),
             dof: chain.dof(),
             joints,
             links: chain.links().iter().map(|l| l.name().to_owned()).collect(),
-            ik: SolverInfo::of(chain),
+            ik: SolverInfo::of(robot),
         }
     }
 
@@ -186,14 +133,6 @@ impl ChainInfo {
     ///
     /// # Errors
     /// Errors of the writer.
-    ///
-    /// ```
-    /// let arm = dqk::robot::load("ur5", None, None).unwrap();
-    /// let mut out = Vec::new();
-    /// dqk::info::ChainInfo::new("ur5", &arm).write_json(&mut out).unwrap();
-    /// let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
-    /// assert_eq!(v["joints"][0]["name"], "shoulder_pan_joint");
-    /// ```
     pub fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
         serde_json::to_writer(out, self)?;
         Ok(())
@@ -203,13 +142,6 @@ impl ChainInfo {
     ///
     /// # Errors
     /// Errors of the writer.
-    ///
-    /// ```
-    /// let arm = dqk::robot::load("ur5", None, None).unwrap();
-    /// let mut out = Vec::new();
-    /// dqk::info::ChainInfo::new("ur5", &arm).write_text(&mut out).unwrap();
-    /// assert!(String::from_utf8(out).unwrap().contains("ik solver: closed-form"));
-    /// ```
     pub fn write_text(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
         writeln!(out, "robot:     {}", self.robot)?;
         writeln!(

@@ -12,11 +12,6 @@ use rayon::prelude::*;
 use crate::error::CliError;
 
 /// How answers are printed.
-///
-/// ```
-/// use dqk::jsonl::Format;
-/// assert_ne!(Format::Json, Format::Text);
-/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     /// One JSON object per answer (the scripting contract).
@@ -31,39 +26,6 @@ pub enum Format {
 /// calls [`LineTask::answer_line`] and, when it succeeded, one of the `write_*` methods,
 /// which append to a reused byte buffer the driver writes out in 64 KiB pieces. One-shot
 /// commands use the same methods, so both modes print the same objects.
-///
-/// ```
-/// use dqk::jsonl::{Format, LineTask, run_lines};
-/// use std::io::Write;
-/// /// Doubles `{"x": number}`.
-/// #[derive(Clone)]
-/// struct Double(f64);
-/// impl LineTask for Double {
-///     fn answer_line(&mut self, line: &str) -> Result<(), String> {
-///         let v: serde_json::Value = serde_json::from_str(line).map_err(|e| e.to_string())?;
-///         self.0 = 2.0 * v["x"].as_f64().ok_or("missing `x`")?;
-///         Ok(())
-///     }
-///     fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
-///         write!(out, "{{\"y\":{}}}", self.0)
-///     }
-///     fn write_text_header(&self, out: &mut Vec<u8>, _: bool) -> std::io::Result<()> {
-///         writeln!(out, "y")
-///     }
-///     fn write_text(&self, out: &mut Vec<u8>, _: Option<usize>) -> std::io::Result<()> {
-///         writeln!(out, "{}", self.0)
-///     }
-/// }
-/// let mut out = Vec::new();
-/// let input = "{\"x\":1}\nnope\n{\"x\":2.5}\n";
-/// let summary = run_lines(&mut Double(0.0), input.as_bytes(), &mut out, Format::Json).unwrap();
-/// assert_eq!((summary.lines, summary.failed, summary.first_failure), (3, 1, Some(2)));
-/// let text = String::from_utf8(out).unwrap();
-/// let lines: Vec<&str> = text.lines().collect();
-/// assert_eq!(lines[0], "{\"y\":2}");
-/// assert!(lines[1].starts_with("{\"error\":\"line 2: "));
-/// assert_eq!(lines[2], "{\"y\":5}");
-/// ```
 pub trait LineTask {
     /// Parses one input line (without its line break) and computes its answer.
     ///
@@ -92,11 +54,6 @@ pub trait LineTask {
 }
 
 /// What a [`run_lines`] run saw.
-///
-/// ```
-/// let s = dqk::jsonl::RunSummary::default();
-/// assert_eq!((s.lines, s.failed, s.first_failure), (0, 0, None));
-/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RunSummary {
     /// Input lines read.
@@ -118,23 +75,6 @@ pub struct RunSummary {
 /// # Errors
 /// [`CliError::Io`] when reading or writing fails; line errors are not errors of the run
 /// (they are counted in the [`RunSummary`]).
-///
-/// ```
-/// # use dqk::jsonl::{Format, LineTask, run_lines};
-/// # use std::io::Write;
-/// # #[derive(Clone)]
-/// # struct Echo;
-/// # impl LineTask for Echo {
-/// #     fn answer_line(&mut self, _: &str) -> Result<(), String> { Ok(()) }
-/// #     fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> { write!(out, "{{}}") }
-/// #     fn write_text_header(&self, _: &mut Vec<u8>, _: bool) -> std::io::Result<()> { Ok(()) }
-/// #     fn write_text(&self, _: &mut Vec<u8>, _: Option<usize>) -> std::io::Result<()> { Ok(()) }
-/// # }
-/// let mut out = Vec::new();
-/// let s = run_lines(&mut Echo, "{}\r\n\n{}".as_bytes(), &mut out, Format::Json).unwrap();
-/// assert_eq!((s.lines, s.failed), (3, 1));
-/// assert_eq!(String::from_utf8(out).unwrap().lines().count(), 3);
-/// ```
 pub fn run_lines<T: LineTask + Clone + Send + Sync>(
     task: &mut T,
     mut input: impl BufRead,

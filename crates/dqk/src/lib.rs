@@ -1,18 +1,25 @@
-//! # dqk — the command-line tool
+//! # dqk — robot arm kinematics with dual quaternions, as a library and a command line
 //!
-//! `dqk fk`, `ik`, `check`, `info` and `path` over the built-in UR models (their URDFs are
-//! embedded) or any URDF file, one-shot or as JSON Lines streams; see DESIGN.md §6 for the
-//! contract and `crates/dqk/README.md` for the CLI reference. The binary's `main` only calls
-//! [`run`]; everything else lives here so it can be tested:
+//! Load a robot once, then forward kinematics, every inverse-kinematics solution and a
+//! collision check:
 //!
-//! - [`robot`]: resolving `--robot` (built-in name or URDF path) into a [`chain::Chain`];
-//! - [`pose`]: numbers and poses from arguments and input lines (quaternion and UR forms);
-//! - [`fk`], [`ik`]: the tasks, each answering one pose or joint vector at a time;
-//! - [`check`]: the collision model (the `collide` crate) and `check` / `ik --collision-free`;
-//! - [`info`]: what a chain is and which IK solver applies, and why;
-//! - [`path`]: ScLERP Cartesian moves solved on one continuous branch, URScript output;
-//! - [`jsonl`]: the one JSON Lines driver every `--input` mode uses;
-//! - [`error`]: the error type and its exit codes.
+//! ```
+//! use dqk::Robot;
+//! let arm = Robot::new("ur5e")?; // a built-in model, or the path of any URDF
+//! let pose = arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6])?;
+//! let solutions = arm.ik(&pose)?; // all eight branches of the closed form
+//! assert!(solutions.iter().all(|s| !arm.check(s.joints()).is_err()));
+//! # Ok::<(), dqk::RobotError>(())
+//! ```
+//!
+//! [`Robot::builder`] sets the chain's base and tip links, a tool centre point, the
+//! robot's mounting in a cell frame, and how its collision model is built (mesh mode,
+//! package folders, SRDF, floor). The IK solver is chosen once per robot ([`IkSolver`]:
+//! the UR closed form for UR-type arms, else a numerical solver), and every solver
+//! honours the tool and the mounting.
+//!
+//! The `dqk` binary (`dqk fk`, `ik`, `check`, `info`, `path`; see `crates/dqk/README.md`)
+//! only calls [`run`]:
 //!
 //! ```
 //! let mut out = Vec::new();
@@ -24,15 +31,39 @@
 //! assert_eq!(answer["solutions"].as_array().unwrap().len(), 1);
 //! ```
 
-pub mod check;
+mod check;
 mod cli;
-pub mod error;
-pub mod fk;
-pub mod ik;
-pub mod info;
-pub mod jsonl;
-pub mod path;
-pub mod pose;
-pub mod robot;
+mod error;
+mod fk;
+mod ik;
+mod info;
+mod jsonl;
+mod path;
+mod pose;
+mod robot;
 
 pub use cli::run;
+pub use collide::{CollisionModel, MeshMode};
+pub use dq_core::{Quaternion, UnitDualQuaternion};
+pub use path::{Path, PathOptions, PathOutput, PathStop, Waypoint};
+pub use robot::{
+    CollisionReport, IkSolver, NoSolution, Robot, RobotBuilder, RobotError, Solution, Solutions,
+    built_in_names,
+};
+pub use ur_analytic::{Branch, Sign, Singularity, Unreachable};
+
+/// Everything a user of the library names: `use dqk::prelude::*;`.
+///
+/// ```
+/// use dqk::prelude::*;
+/// let arm: Robot = Robot::builder("ur5").mesh(MeshMode::Hull).build()?;
+/// let home: UnitDualQuaternion = arm.fk(&[0.0; 6])?;
+/// assert!(home.rotation().norm() > 0.0);
+/// # Ok::<(), RobotError>(())
+/// ```
+pub mod prelude {
+    pub use crate::{
+        Branch, CollisionReport, IkSolver, MeshMode, NoSolution, PathOptions, Quaternion, Robot,
+        RobotBuilder, RobotError, Singularity, Solution, Solutions, UnitDualQuaternion,
+    };
+}

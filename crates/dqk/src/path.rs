@@ -8,17 +8,19 @@ use chain::{Chain, JointLimits, NumericIk};
 use dq_core::UnitDualQuaternion;
 use ur_analytic::{Branch, IkSolution, UrSolver, wrap_angle};
 
+use crate::robot::{IkSolver, Robot, RobotError};
+
 use crate::fk::{write_columns, write_titles};
 use crate::ik::sign_str;
 use crate::pose::{pose_from_quaternion, pose_from_rotation_vector, rotation_vector};
 
-/// The most waypoints a path may have (`--steps`).
-pub const MAX_STEPS: usize = 100_000;
+/// The most interpolation steps a path may have (`--steps`).
+pub(crate) const MAX_STEPS: usize = 100_000;
 
 /// What a `path` run asks for besides the two poses.
 ///
 /// ```
-/// let o = dqk::path::PathOptions::default();
+/// let o = dqk::PathOptions::default();
 /// assert_eq!((o.steps, o.max_step), (50, 0.25));
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -46,9 +48,9 @@ impl Default for PathOptions {
 /// One waypoint of a path.
 ///
 /// ```
-/// let arm = dqk::robot::load("ur5", None, None).unwrap();
+/// let arm = dqk::Robot::new("ur5").unwrap();
 /// let from = arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap();
-/// let path = dqk::path::plan(&arm, &from, &from, &dqk::path::PathOptions::default()).unwrap();
+/// let path = arm.path(&from, &from, &dqk::PathOptions::default()).unwrap();
 /// assert_eq!(path.waypoints[0].step, 0);
 /// assert_eq!(path.waypoints[50].t, 1.0);
 /// ```
@@ -72,11 +74,11 @@ pub struct Waypoint {
 ///
 /// ```
 /// use dq_core::{Quaternion, UnitDualQuaternion};
-/// let arm = dqk::robot::load("ur5", None, None).unwrap();
+/// let arm = dqk::Robot::new("ur5").unwrap();
 /// let from = arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap();
 /// let [x, y, _] = from.translation();
 /// let far = UnitDualQuaternion::from_rotation_translation(from.rotation(), [x, y, 3.0]);
-/// let path = dqk::path::plan(&arm, &from, &far, &dqk::path::PathOptions::default()).unwrap();
+/// let path = arm.path(&from, &far, &dqk::PathOptions::default()).unwrap();
 /// // Straight up out of reach: stops where the stretched elbow makes the joints jump, or
 /// // at the first pose without a solution.
 /// let stop = path.stop.unwrap();
@@ -96,7 +98,7 @@ pub struct Path {
 /// or a branch change).
 ///
 /// ```
-/// let s = dqk::path::PathStop { step: 3, t: 0.06, message: "no solution".into() };
+/// let s = dqk::PathStop { step: 3, t: 0.06, message: "no solution".into() };
 /// assert_eq!(s.to_string(), "path stops at step 3 (t = 0.060000): no solution");
 /// ```
 #[derive(Clone, Debug, PartialEq)]
@@ -125,14 +127,7 @@ impl core::fmt::Display for PathStop {
 /// # Errors
 /// A message saying what was expected.
 ///
-/// ```
-/// use dqk::path::parse_path_pose;
-/// let a = parse_path_pose("0.1,0.2,0.3,1,0,0,0", "--from").unwrap();
-/// let b = parse_path_pose("0.1,0.2,0.3,0,0,0", "--from").unwrap();
-/// assert_eq!(a, b);
-/// assert!(parse_path_pose("1,2,3", "--to").unwrap_err().contains("7 numbers"));
-/// ```
-pub fn parse_path_pose(text: &str, what: &str) -> Result<UnitDualQuaternion, String> {
+pub(crate) fn parse_path_pose(text: &str, what: &str) -> Result<UnitDualQuaternion, String> {
     let v = crate::pose::parse_numbers(text, what)?;
     match *v.as_slice() {
         [x, y, z, qw, qx, qy, qz] => pose_from_quaternion([x, y, z], [qw, qx, qy, qz]),
@@ -149,14 +144,6 @@ pub fn parse_path_pose(text: &str, what: &str) -> Result<UnitDualQuaternion, Str
             format!("{what}: {e}")
         }
     })
-}
-
-/// Which IK answers the waypoints.
-enum Stepper {
-    /// The UR closed form: every solution, then the one on the path's branch.
-    Ur(Box<UrSolver>),
-    /// The generic numerical solver, started from the previous waypoint.
-    Numeric(NumericIk, Vec<f64>),
 }
 
 /// The limits of every joint (infinite bounds for joints without).
@@ -211,7 +198,7 @@ fn singularity_hint(q: &[f64]) -> String {
     }
 }
 
-/// Plans the move `from` → `to` (poses of the chain's tip in its base frame):
+/// Plans the move `from` → `to` (poses of the robot's tool centre point in its cell frame):
 /// `steps + 1` poses `from.sclerp(to, i / steps)`, the first solved nearest the seed, each
 /// next one on the same closed-form branch (UR arms) or from the previous joints (numerical
 /// solver), with every revolute joint continued without 2π jumps. The plan stops, keeping
@@ -223,57 +210,70 @@ fn singularity_hint(q: &[f64]) -> String {
 /// otherwise.
 ///
 /// # Errors
-/// A message when the options are unusable: `steps` 0 or above [`MAX_STEPS`], a seed of the
-/// wrong length, `max_step` not positive, a chain the numerical solver cannot take.
+/// [`RobotError::InvalidOption`] when the options are unusable: `steps` 0 or above 100000,
+/// `max_step` not positive, a chain the numerical solver cannot take;
+/// [`RobotError::JointCount`] for a seed of the wrong length; [`RobotError::NotRigid`] for a
+/// pose that is not a rigid transform.
 ///
 /// ```
 /// use dq_core::UnitDualQuaternion;
-/// let arm = dqk::robot::load("ur5", None, None).unwrap();
+/// let arm = dqk::Robot::new("ur5").unwrap();
 /// let q0 = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
 /// let from = arm.fk(&q0).unwrap();
 /// let to = UnitDualQuaternion::from_rotation_translation(
 ///     from.rotation(), [from.translation()[0], from.translation()[1] + 0.2, from.translation()[2]]);
-/// let options = dqk::path::PathOptions { seed: Some(q0.to_vec()), ..Default::default() };
-/// let path = dqk::path::plan(&arm, &from, &to, &options).unwrap();
+/// let options = dqk::PathOptions { seed: Some(q0.to_vec()), ..Default::default() };
+/// let path = arm.path(&from, &to, &options).unwrap();
 /// assert!(path.stop.is_none() && path.waypoints.len() == 51);
 /// assert!(path.waypoints.iter().all(|w| w.joint_step < 0.1));
 /// ```
 pub fn plan(
-    chain: &Chain,
+    robot: &Robot,
     from: &UnitDualQuaternion,
     to: &UnitDualQuaternion,
     options: &PathOptions,
-) -> Result<Path, String> {
+) -> Result<Path, RobotError> {
+    let chain = robot.chain();
     let n = chain.dof();
     if options.steps == 0 || options.steps > MAX_STEPS {
-        return Err(format!(
-            "--steps: expected a whole number from 1 to {MAX_STEPS}, got {}",
-            options.steps
-        ));
+        return Err(RobotError::InvalidOption {
+            name: "steps",
+            message: format!(
+                "expected a whole number from 1 to {MAX_STEPS}, got {}",
+                options.steps
+            ),
+        });
     }
     if options.max_step.is_nan() || options.max_step <= 0.0 {
-        return Err(format!(
-            "--max-step: expected a positive number of radians, got {}",
-            options.max_step
-        ));
+        return Err(RobotError::InvalidOption {
+            name: "max-step",
+            message: format!(
+                "expected a positive number of radians, got {}",
+                options.max_step
+            ),
+        });
     }
+    crate::robot::check_rigid("from", from)?;
+    crate::robot::check_rigid("to", to)?;
     let seed = match &options.seed {
         Some(seed) => {
-            crate::pose::expect_len(seed, n, "--seed")?;
+            crate::robot::check_joints("seed", seed, n)?;
             seed.clone()
         }
         None => vec![0.0; n],
     };
-    let mut stepper = match UrSolver::from_chain(chain) {
-        Ok(solver) => Stepper::Ur(Box::new(solver)),
-        Err(_) if n == 0 || n > chain::NUMERIC_IK_MAX_DOF => {
-            return Err(format!(
-                "the chain has {n} moving joints; the numerical solver handles 1 to {}",
-                chain::NUMERIC_IK_MAX_DOF
-            ));
+    let mut numeric_joints = vec![0.0; n];
+    if let IkSolver::Numeric(_) = robot.solver() {
+        if n == 0 || n > chain::NUMERIC_IK_MAX_DOF {
+            return Err(RobotError::InvalidOption {
+                name: "robot",
+                message: format!(
+                    "the chain has {n} moving joints; the numerical solver handles 1 to {}",
+                    chain::NUMERIC_IK_MAX_DOF
+                ),
+            });
         }
-        Err(_) => Stepper::Numeric(NumericIk::default(), vec![0.0; n]),
-    };
+    }
     let limits = limits_of(chain);
     let rotational: Vec<bool> = chain
         .joints()
@@ -292,11 +292,14 @@ pub fn plan(
         let stop = |message: String| PathStop { step, t, message };
         let previous = waypoints.last();
         let reference = previous.map_or(seed.as_slice(), |w| w.joints.as_slice());
-        let answer = match &mut stepper {
-            Stepper::Ur(solver) => {
-                solve_ur_step(solver, &pose, reference, previous.and_then(|w| w.branch))
+        let target = robot.chain_target(&pose);
+        let answer = match robot.solver() {
+            IkSolver::Ur(solver) => {
+                solve_ur_step(solver, &target, reference, previous.and_then(|w| w.branch))
             }
-            Stepper::Numeric(ik, joints) => solve_numeric_step(chain, ik, joints, &pose, reference),
+            IkSolver::Numeric(ik) => {
+                solve_numeric_step(chain, ik, &mut numeric_joints, &target, reference)
+            }
         };
         let (mut joints, branch) = match answer {
             Ok(found) => found,
@@ -338,9 +341,9 @@ pub fn plan(
         if let Some(prev) = previous {
             let (index, size) = largest_step(&prev.joints, &joints);
             if size > options.max_step {
-                let hint = match stepper {
-                    Stepper::Ur(_) => singularity_hint(&joints),
-                    Stepper::Numeric(..) => "a singularity or a change of branch".to_owned(),
+                let hint = match robot.solver() {
+                    IkSolver::Ur(_) => singularity_hint(&joints),
+                    IkSolver::Numeric(_) => "a singularity or a change of branch".to_owned(),
                 };
                 return Ok(Path {
                     waypoints,
@@ -517,10 +520,10 @@ impl Path {
     /// Errors of the writer.
     ///
     /// ```
-    /// use dqk::path::{PathOptions, PathOutput, plan};
-    /// let arm = dqk::robot::load("ur5", None, None).unwrap();
+    /// use dqk::{PathOptions, PathOutput};
+    /// let arm = dqk::Robot::new("ur5").unwrap();
     /// let from = arm.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]).unwrap();
-    /// let path = plan(&arm, &from, &from, &PathOptions { steps: 2, ..Default::default() }).unwrap();
+    /// let path = arm.path(&from, &from, &PathOptions { steps: 2, ..Default::default() }).unwrap();
     /// let mut out = Vec::new();
     /// let script = PathOutput::UrScript { acceleration: 1.4, velocity: 1.05, blend: 0.0 };
     /// path.write(&mut out, script).unwrap();

@@ -16,14 +16,6 @@ pub const QUATERNION_TOLERANCE: f64 = 1e-3;
 ///
 /// # Errors
 /// A message naming the argument and the (1-based) item that is not a finite number.
-///
-/// ```
-/// use dqk::pose::parse_numbers;
-/// assert_eq!(parse_numbers("0.1, -2,3e-1", "--joints").unwrap(), vec![0.1, -2.0, 0.3]);
-/// let e = parse_numbers("1,x", "--joints").unwrap_err();
-/// assert_eq!(e, "--joints: item 2 `x` is not a number");
-/// assert!(parse_numbers("1,NaN", "--joints").is_err());
-/// ```
 pub fn parse_numbers(text: &str, what: &str) -> Result<Vec<f64>, String> {
     text.split(',')
         .enumerate()
@@ -42,12 +34,6 @@ pub fn parse_numbers(text: &str, what: &str) -> Result<Vec<f64>, String> {
 ///
 /// # Errors
 /// `"{what}: expected {expected} values, got {n}"`.
-///
-/// ```
-/// use dqk::pose::expect_len;
-/// assert!(expect_len(&[1.0, 2.0], 2, "--seed").is_ok());
-/// assert_eq!(expect_len(&[1.0], 2, "--seed").unwrap_err(), "--seed: expected 2 values, got 1");
-/// ```
 pub fn expect_len(values: &[f64], expected: usize, what: &str) -> Result<(), String> {
     if values.len() == expected {
         Ok(())
@@ -64,13 +50,6 @@ pub fn expect_len(values: &[f64], expected: usize, what: &str) -> Result<(), Str
 ///
 /// # Errors
 /// A message saying which part is wrong.
-///
-/// ```
-/// use dqk::pose::pose_from_quaternion;
-/// let p = pose_from_quaternion([1.0, 2.0, 3.0], [0.7071, 0.7071, 0.0, 0.0]).unwrap();
-/// assert!((p.rotation().norm() - 1.0).abs() < 1e-15);
-/// assert!(pose_from_quaternion([0.0; 3], [1.1, 0.0, 0.0, 0.0]).is_err());
-/// ```
 pub fn pose_from_quaternion(
     translation: [f64; 3],
     rotation: [f64; 4],
@@ -93,13 +72,6 @@ pub fn pose_from_quaternion(
 ///
 /// # Errors
 /// A message when a number is NaN or infinite.
-///
-/// ```
-/// use dqk::pose::pose_from_rotation_vector;
-/// let p = pose_from_rotation_vector([0.0; 3], [0.0, 0.0, std::f64::consts::FRAC_PI_2]).unwrap();
-/// let x = p.transform_vector([1.0, 0.0, 0.0]);
-/// assert!(x[0].abs() < 1e-15 && (x[1] - 1.0).abs() < 1e-15);
-/// ```
 pub fn pose_from_rotation_vector(
     translation: [f64; 3],
     rotation_vector: [f64; 3],
@@ -119,13 +91,6 @@ pub fn pose_from_rotation_vector(
 }
 
 /// The rotation vector (axis × angle, angle in `[0, π]`) of a pose's rotation.
-///
-/// ```
-/// use dq_core::{Quaternion, UnitDualQuaternion};
-/// let p = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_y(-0.5), [0.0; 3]);
-/// let r = dqk::pose::rotation_vector(&p);
-/// assert!(r[0].abs() < 1e-16 && (r[1] + 0.5).abs() < 1e-15 && r[2].abs() < 1e-16);
-/// ```
 #[must_use]
 pub fn rotation_vector(pose: &UnitDualQuaternion) -> [f64; 3] {
     let half = pose.rotation().canonical().log().vector();
@@ -136,12 +101,6 @@ pub fn rotation_vector(pose: &UnitDualQuaternion) -> [f64; 3] {
 ///
 /// # Errors
 /// A message when there are not seven finite numbers or the quaternion is not unit.
-///
-/// ```
-/// let p = dqk::pose::parse_pose("0.1,0.2,0.3,1,0,0,0").unwrap();
-/// assert_eq!(p.translation(), [0.1, 0.2, 0.3]);
-/// assert!(dqk::pose::parse_pose("0.1,0.2,0.3,1,0,0").is_err());
-/// ```
 pub fn parse_pose(text: &str) -> Result<UnitDualQuaternion, String> {
     let v = parse_numbers(text, "--pose")?;
     match v.as_slice() {
@@ -159,12 +118,6 @@ pub fn parse_pose(text: &str) -> Result<UnitDualQuaternion, String> {
 ///
 /// # Errors
 /// A message when there are not six finite numbers.
-///
-/// ```
-/// let p = dqk::pose::parse_pose_ur("0.1,0.2,0.3,0,0,0").unwrap();
-/// assert_eq!(p.rotation().w, 1.0);
-/// assert!(dqk::pose::parse_pose_ur("0.1,0.2,0.3,0,0,0,1").is_err());
-/// ```
 pub fn parse_pose_ur(text: &str) -> Result<UnitDualQuaternion, String> {
     let v = parse_numbers(text, "--pose-ur")?;
     match v.as_slice() {
@@ -216,19 +169,6 @@ pub const DUAL_QUATERNION_TOLERANCE: f64 = QUATERNION_TOLERANCE;
 ///
 /// # Errors
 /// A message saying which condition fails and by how much.
-///
-/// ```
-/// use dq_core::{Quaternion, UnitDualQuaternion};
-/// use dqk::pose::pose_from_dual_quaternion;
-/// let pose = UnitDualQuaternion::from_rotation_translation(Quaternion::rot_z(0.3), [0.1, 0.2, 0.3]);
-/// let [r, d] = [pose.real().to_array(), pose.dual().to_array()];
-/// let coefficients = [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]];
-/// let back = pose_from_dual_quaternion(coefficients).unwrap();
-/// let (angle, distance) = back.distance(pose);
-/// assert!(angle < 1e-15 && distance < 1e-15);
-/// // r · d = 0.5: not a rigid transform.
-/// assert!(pose_from_dual_quaternion([1.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0]).is_err());
-/// ```
 pub fn pose_from_dual_quaternion(coefficients: [f64; 8]) -> Result<UnitDualQuaternion, String> {
     let [rw, rx, ry, rz, dw, dx, dy, dz] = coefficients;
     let dq = dq_core::DualQuaternion::new(

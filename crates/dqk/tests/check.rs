@@ -23,13 +23,9 @@ fn pairs(v: &Value) -> Vec<[String; 2]> {
 }
 
 fn model(robot: &str) -> collide::CollisionModel {
-    let chain = dqk::robot::load(robot, None, None).unwrap_or_else(|e| panic!("{e}"));
-    dqk::check::ModelSource {
-        robot: robot.to_owned(),
-        ..Default::default()
-    }
-    .build(&chain)
-    .unwrap_or_else(|e| panic!("{e}"))
+    dqk::Robot::new(robot)
+        .and_then(|r| r.collision_model().cloned())
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -177,7 +173,7 @@ fn joint_lists(v: &Value, key: &str) -> Vec<Vec<f64>> {
 fn collision_free_ik_splits_the_solutions_into_free_and_rejected_with_the_pair() {
     let model = model("ur5");
     let mut scratch = model.scratch();
-    let chain = dqk::robot::load("ur5", None, None).unwrap_or_else(|e| panic!("{e}"));
+    let chain = dqk::Robot::new("ur5").unwrap_or_else(|e| panic!("{e}"));
     let mut input = String::new();
     for k in 0..150_u64 {
         let q: [f64; 6] =
@@ -244,7 +240,7 @@ fn collision_free_ik_splits_the_solutions_into_free_and_rejected_with_the_pair()
 fn collision_free_nearest_is_the_nearest_free_solution() {
     // A pose with colliding branches: pick the seed at a colliding branch; the answer is
     // the nearest free one, never the colliding seed branch.
-    let chain = dqk::robot::load("ur5", None, None).unwrap_or_else(|e| panic!("{e}"));
+    let chain = dqk::Robot::new("ur5").unwrap_or_else(|e| panic!("{e}"));
     let model = model("ur5");
     let mut scratch = model.scratch();
     let mut tested = 0;

@@ -169,7 +169,7 @@ fn streaming_joints(k: u64) -> [f64; 6] {
 #[test]
 fn streams_100000_ik_lines_in_order() {
     const N: u64 = 100_000;
-    let chain = dqk::robot::load("ur5", None, None).expect("built-in");
+    let chain = dqk::Robot::new("ur5").expect("built-in");
     let mut input = String::with_capacity(160 * N as usize);
     let mut all = Vec::with_capacity(N as usize);
     for k in 0..N {
@@ -207,7 +207,7 @@ fn order_is_kept_across_parallel_chunks_with_error_lines_at_the_seams() {
     // Several chunks (1024 lines each) with failing lines at and around the chunk seams.
     const N: u64 = 5000;
     let bad = [1_u64, 1023, 1024, 1025, 2048, 3073, 4999, 5000];
-    let chain = dqk::robot::load("ur5", None, None).expect("built-in");
+    let chain = dqk::Robot::new("ur5").expect("built-in");
     let mut input = String::new();
     for k in 1..=N {
         if bad.contains(&k) {
@@ -323,7 +323,7 @@ fn dual_quaternion_lines_are_validated_as_rigid_transforms() {
     assert!(error(5).contains("not a rigid transform"), "{}", error(5));
 
     // The first pose: its solutions reproduce translation (0.2, 0, 0.3), rotation Rz(π/2).
-    let chain = dqk::robot::load("ur5", None, None).expect("built-in");
+    let chain = dqk::Robot::new("ur5").expect("built-in");
     for s in lines[0]["solutions"].as_array().into_iter().flatten() {
         let pose = chain.fk(&numbers(&s["joints"])).expect("six joints");
         assert!(max_diff(&pose.translation(), &[0.2, 0.0, 0.3]) < 1e-12);

@@ -14,11 +14,8 @@ fn ur5_pose_shifted(dy: f64) -> String {
 
 /// The FK pose of `joints` on the built-in `robot`, through the library.
 fn fk(robot: &str, joints: &[f64]) -> dq_core::UnitDualQuaternion {
-    dqk::robot::load(robot, None, None)
-        .and_then(|c| {
-            c.fk(joints)
-                .map_err(|e| dqk::error::CliError::Failed(e.to_string()))
-        })
+    dqk::Robot::new(robot)
+        .and_then(|r| r.fk(joints))
         .unwrap_or_else(|e| panic!("fk of {joints:?}: {e}"))
 }
 
@@ -237,7 +234,7 @@ fn a_non_ur_arm_follows_the_path_with_the_numerical_solver() {
     // The UR5 up to wrist_2_link: five joints, solved numerically from the previous step.
     let q0 = [0.1, -1.2, 1.3, -0.4, 0.5];
     let chain =
-        dqk::robot::load("ur5", None, Some("wrist_2_link")).unwrap_or_else(|e| panic!("{e}"));
+        dqk::Robot::builder("ur5").tip("wrist_2_link").build().unwrap_or_else(|e| panic!("{e}"));
     let start = chain.fk(&q0).unwrap_or_else(|e| panic!("{e}"));
     // Move along the direction the chain can reach without turning: its own motion from q0
     // to q1 sampled at the end (an exactly reachable target).
