@@ -3,19 +3,20 @@
 mod common;
 use common::*;
 
-/// SplitMix64: a small deterministic generator, so every run tests the same inputs.
-struct Rng(u64);
+use rand::{Rng as _, RngExt as _, SeedableRng as _};
+
+/// The inputs' generator: seeded PCG, so every run tests the same inputs.
+struct Rng(rand_pcg::Pcg64);
 
 impl Rng {
+    fn seeded(seed: u64) -> Self {
+        Self(rand_pcg::Pcg64::seed_from_u64(seed))
+    }
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
+        self.0.random_range(0..n.max(1))
     }
     fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
         &items[self.below(items.len())]
@@ -44,7 +45,7 @@ impl Rng {
         if self.below(3) == 0 {
             (*self.pick(&specials)).to_owned()
         } else {
-            let v = (self.next() as f64 / u64::MAX as f64 - 0.5) * 4.0;
+            let v: f64 = self.0.random_range(-2.0..2.0);
             format!("{v}")
         }
     }
@@ -210,7 +211,7 @@ const INPUT_MODES: [&[&str]; 7] = [
 
 #[test]
 fn random_and_malformed_json_lines_answer_one_json_line_each() {
-    let mut rng = Rng(0x5EED_0001);
+    let mut rng = Rng::seeded(0x5EED_0001);
     let (mut answered, mut errors) = (0, 0);
     for round in 0..6 {
         for mode in INPUT_MODES {
@@ -254,7 +255,7 @@ fn random_and_malformed_json_lines_answer_one_json_line_each() {
 
 #[test]
 fn pure_random_bytes_on_every_input_mode_and_in_text_form() {
-    let mut rng = Rng(0x5EED_0002);
+    let mut rng = Rng::seeded(0x5EED_0002);
     for mode in INPUT_MODES {
         for _ in 0..3 {
             let input: Vec<u8> = (0..rng.below(4000))
@@ -272,7 +273,7 @@ fn pure_random_bytes_on_every_input_mode_and_in_text_form() {
 
 #[test]
 fn a_numeric_arm_takes_malformed_lines_too() {
-    let mut rng = Rng(0x5EED_0003);
+    let mut rng = Rng::seeded(0x5EED_0003);
     let mut input = Vec::new();
     let count = 40;
     for _ in 0..count {
@@ -365,7 +366,7 @@ fn random_args(rng: &mut Rng, sub: &str, garbage_urdf: &str) -> Vec<String> {
 #[test]
 fn random_arguments_on_every_subcommand_exit_0_1_or_2_without_panic() {
     let garbage = std::env::temp_dir().join(format!("dqk-fuzz-{}.urdf", std::process::id()));
-    let mut rng = Rng(0x5EED_0004);
+    let mut rng = Rng::seeded(0x5EED_0004);
     let bytes: Vec<u8> = (0..2000).map(|_| (rng.next() & 0xFF) as u8).collect();
     std::fs::write(&garbage, bytes).unwrap_or_default();
     let garbage = garbage.to_string_lossy().into_owned();
