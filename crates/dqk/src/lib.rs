@@ -43,6 +43,11 @@ mod pose;
 mod robot;
 
 pub use cli::run;
+
+/// The Rust examples of the repository's README, run as doctests.
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeExamples;
 pub use collide::{CollisionModel, MeshMode};
 pub use dq_core::{Quaternion, UnitDualQuaternion};
 pub use path::{Path, PathOptions, PathOutput, PathStop, Waypoint};

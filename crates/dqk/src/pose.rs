@@ -45,8 +45,23 @@ pub fn expect_len(values: &[f64], expected: usize, what: &str) -> Result<(), Str
     }
 }
 
-/// The pose `translation` + quaternion `[w, x, y, z]`, validated (finite, norm within
-/// [`QUATERNION_TOLERANCE`] of 1) and normalised.
+/// The largest translation coordinate a pose may have (metres). Far beyond any arm's
+/// reach; beyond about 1e9 m the rounding of `½ t q` alone breaks the rigid-transform
+/// invariant `real · dual = 0` that every later product relies on.
+pub(crate) const MAX_TRANSLATION: f64 = 1e6;
+
+/// A message when a translation coordinate is beyond [`MAX_TRANSLATION`].
+fn check_translation(translation: &[f64; 3], what: &str) -> Result<(), String> {
+    match translation.iter().find(|c| c.abs() > MAX_TRANSLATION) {
+        Some(c) => Err(format!(
+            "{what}: the translation {c} m is beyond ±{MAX_TRANSLATION:e} m"
+        )),
+        None => Ok(()),
+    }
+}
+
+/// The pose `translation` + quaternion `[w, x, y, z]`, validated (finite, within
+/// [`MAX_TRANSLATION`], norm within [`QUATERNION_TOLERANCE`] of 1) and normalised.
 ///
 /// # Errors
 /// A message saying which part is wrong.
@@ -54,6 +69,7 @@ pub fn pose_from_quaternion(
     translation: [f64; 3],
     rotation: [f64; 4],
 ) -> Result<UnitDualQuaternion, String> {
+    check_translation(&translation, "pose")?;
     UnitDualQuaternion::try_from_rotation_translation(
         Quaternion::from_array(rotation),
         translation,
@@ -82,6 +98,7 @@ pub fn pose_from_rotation_vector(
     if !translation.iter().all(|c| c.is_finite()) {
         return Err("pose_ur: the translation has a NaN or infinite number".to_owned());
     }
+    check_translation(&translation, "pose_ur")?;
     let [rx, ry, rz] = rotation_vector;
     let rotation = Quaternion::pure([0.5 * rx, 0.5 * ry, 0.5 * rz]).exp();
     Ok(UnitDualQuaternion::from_rotation_translation(
@@ -184,6 +201,10 @@ pub fn pose_from_dual_quaternion(coefficients: [f64; 8]) -> Result<UnitDualQuate
             "dual_quaternion: not a rigid transform (|real| - 1 = {real_norm_error:.3e}, real · dual = {real_dot_dual:.3e}; each must be within {tolerance:e})"
         ),
         other => format!("dual_quaternion: {other}"),
+    })
+    .and_then(|pose| {
+        check_translation(&pose.translation(), "dual_quaternion")?;
+        Ok(pose)
     })
 }
 

@@ -71,7 +71,8 @@ pub enum RobotError {
         index: usize,
     },
     /// A pose (`what`: `pose`, `tcp`, `mount`, …) is not a rigid transform: a coefficient
-    /// is NaN or infinite, the rotation is not unit, or the dual part not orthogonal to it.
+    /// is NaN or infinite, the rotation is not unit, the dual part not orthogonal to it, or
+    /// the translation beyond ±1e6 m (where rounding alone breaks the other two).
     #[error("{what}: not a rigid transform ({detail})")]
     NotRigid {
         /// Which input.
@@ -121,6 +122,15 @@ pub(crate) fn check_rigid(
         format!("|real| - 1 = {:.3e}", real.norm() - 1.0)
     } else if real.dot(dual).abs() > RIGID_TOLERANCE {
         format!("real · dual = {:.3e}", real.dot(dual))
+    } else if let Some(c) = pose
+        .translation()
+        .into_iter()
+        .find(|c| c.abs() > crate::pose::MAX_TRANSLATION)
+    {
+        format!(
+            "the translation {c} m is beyond ±{:e} m",
+            crate::pose::MAX_TRANSLATION
+        )
     } else {
         return Ok(());
     };

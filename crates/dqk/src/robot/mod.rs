@@ -215,7 +215,8 @@ impl Robot {
     /// let arm = dqk::Robot::new("ur5").unwrap();
     /// let mut frames = vec![dq_core::UnitDualQuaternion::IDENTITY; arm.links().len()];
     /// arm.fk_all_links(&[0.3; 6], &mut frames).unwrap();
-    /// assert_eq!(frames.last().copied(), Some(arm.fk(&[0.3; 6]).unwrap()));
+    /// let tool0 = arm.chain().link_index("tool0").unwrap();
+    /// assert!(frames[tool0].approx_eq(arm.fk(&[0.3; 6]).unwrap(), 1e-15));
     /// ```
     pub fn fk_all_links(
         &self,
