@@ -68,7 +68,6 @@ impl CheckTask {
     pub fn collides(&self) -> bool {
         !self.pairs.is_empty()
     }
-
 }
 
 /// The answer object of `check`.

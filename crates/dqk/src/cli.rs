@@ -116,10 +116,7 @@ impl RobotArgs {
 
     /// Builds the robot.
     fn build(&self, builder: RobotBuilder) -> Result<Arc<Robot>, CliError> {
-        builder
-            .build()
-            .map(Arc::new)
-            .map_err(|e| self.usage(&e))
+        builder.build().map(Arc::new).map_err(|e| self.usage(&e))
     }
 
     /// Loads the robot without collision settings.
@@ -560,7 +557,8 @@ fn run_check(
     let mut task = CheckTask::new(model);
     let format = format_of(args.text);
     if let Some(q) = one_shot {
-        task.check(&q).map_err(|e| joints_usage(&e, robot.chain()))?;
+        task.check(&q)
+            .map_err(|e| joints_usage(&e, robot.chain()))?;
         jsonl::write_one(&task, stdout, format)?;
         return Ok(0);
     }

@@ -8,8 +8,8 @@ use chain::Chain;
 use dq_core::UnitDualQuaternion;
 
 use crate::jsonl::LineTask;
-use crate::robot::Robot;
 use crate::pose::{JointsLine, rotation_vector};
+use crate::robot::Robot;
 
 /// Column width and decimals of the text tables.
 pub(crate) const WIDTH: usize = 13;

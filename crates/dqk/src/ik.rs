@@ -472,7 +472,9 @@ impl NumericTask {
     }
 
     fn rejected_any(&self) -> bool {
-        self.collision.as_ref().is_some_and(|f| !f.rejected.is_empty())
+        self.collision
+            .as_ref()
+            .is_some_and(|f| !f.rejected.is_empty())
     }
 
     fn residual(&self) -> f64 {

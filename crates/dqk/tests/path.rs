@@ -233,8 +233,10 @@ fn a_joint_limit_on_the_way_stops_the_path() {
 fn a_non_ur_arm_follows_the_path_with_the_numerical_solver() {
     // The UR5 up to wrist_2_link: five joints, solved numerically from the previous step.
     let q0 = [0.1, -1.2, 1.3, -0.4, 0.5];
-    let chain =
-        dqk::Robot::builder("ur5").tip("wrist_2_link").build().unwrap_or_else(|e| panic!("{e}"));
+    let chain = dqk::Robot::builder("ur5")
+        .tip("wrist_2_link")
+        .build()
+        .unwrap_or_else(|e| panic!("{e}"));
     let start = chain.fk(&q0).unwrap_or_else(|e| panic!("{e}"));
     // Move along the direction the chain can reach without turning: its own motion from q0
     // to q1 sampled at the end (an exactly reachable target).

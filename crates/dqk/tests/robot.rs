@@ -158,7 +158,11 @@ fn errors_name_what_was_wrong() {
     let arm = Robot::new("ur5").unwrap();
     assert!(matches!(
         arm.fk(&[0.0; 7]),
-        Err(RobotError::JointCount { what: "joints", expected: 6, got: 7 })
+        Err(RobotError::JointCount {
+            what: "joints",
+            expected: 6,
+            got: 7
+        })
     ));
     assert!(matches!(
         arm.check(&[0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]),
@@ -170,7 +174,10 @@ fn errors_name_what_was_wrong() {
         Quaternion::new(1.0 + 1e-7, 0.0, 0.0, 0.0),
         Quaternion::new(0.0, 0.0, 0.0, 0.0),
     );
-    assert!(matches!(arm.ik(&scaled), Err(RobotError::NotRigid { what: "pose", .. })));
+    assert!(matches!(
+        arm.ik(&scaled),
+        Err(RobotError::NotRigid { what: "pose", .. })
+    ));
     assert!(matches!(
         Robot::builder("ur5").tcp(scaled).build(),
         Err(RobotError::NotRigid { what: "tcp", .. })
@@ -183,9 +190,18 @@ fn errors_name_what_was_wrong() {
         Robot::builder("ur5").floor(f64::INFINITY).build(),
         Err(RobotError::Floor { .. })
     ));
-    let missing = Robot::builder("ur5").srdf_file("/no/such.srdf").build().unwrap();
-    assert!(matches!(missing.check(&[0.0; 6]), Err(RobotError::Srdf { .. })));
-    let options = PathOptions { steps: 0, ..PathOptions::default() };
+    let missing = Robot::builder("ur5")
+        .srdf_file("/no/such.srdf")
+        .build()
+        .unwrap();
+    assert!(matches!(
+        missing.check(&[0.0; 6]),
+        Err(RobotError::Srdf { .. })
+    ));
+    let options = PathOptions {
+        steps: 0,
+        ..PathOptions::default()
+    };
     let home = arm.fk(&[0.0; 6]).unwrap();
     assert!(matches!(
         arm.path(&home, &home, &options),

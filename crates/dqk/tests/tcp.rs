@@ -21,7 +21,10 @@ fn fk_pose(extra: &[&str]) -> (Vec<f64>, Vec<f64>) {
 fn ik_of_fk_with_a_tcp_round_trips_on_the_closed_form() {
     let (t, r) = fk_pose(&["--tcp", TCP]);
     let (bare, _) = fk_pose(&[]);
-    assert!(max_diff(&t, &bare) > 0.1, "the TCP moves the pose: {t:?} vs {bare:?}");
+    assert!(
+        max_diff(&t, &bare) > 0.1,
+        "the TCP moves the pose: {t:?} vs {bare:?}"
+    );
     let mut pose = t.clone();
     pose.extend_from_slice(&r);
     let pose = csv(&pose);
@@ -71,15 +74,19 @@ fn a_path_with_a_tcp_starts_and_ends_at_the_tcp_poses() {
     let (from, to, seed) = (csv(&from), csv(&to), csv(&Q));
     let run = dqk(
         &[
-            "path", "--robot", "ur5", "--tcp", TCP, "--from", &from, "--to", &to, "--steps",
-            "10", "--seed", &seed,
+            "path", "--robot", "ur5", "--tcp", TCP, "--from", &from, "--to", &to, "--steps", "10",
+            "--seed", &seed,
         ],
         "",
     );
     assert_eq!(run.code, 0, "{}", run.stderr);
     let lines = run.json_lines();
     assert_eq!(lines.len(), 11);
-    assert!(max_diff(&numbers(&lines[0]["joints"]), &Q) < 1e-9, "{}", lines[0]);
+    assert!(
+        max_diff(&numbers(&lines[0]["joints"]), &Q) < 1e-9,
+        "{}",
+        lines[0]
+    );
     let last = numbers(&lines[10]["translation"]);
     assert!(max_diff(&last, &[t[0], t[1], t[2] + 0.05]) < 1e-12);
 }

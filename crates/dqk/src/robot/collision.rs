@@ -39,12 +39,13 @@ impl CollisionSettings {
         for (name, dir) in &self.packages {
             packages.insert(name.clone(), dir.clone());
         }
-        let mut model =
-            CollisionModel::from_urdf_robot(urdf, folder, chain, &packages, self.mesh)
-                .map_err(RobotError::Collision)?;
+        let mut model = CollisionModel::from_urdf_robot(urdf, folder, chain, &packages, self.mesh)
+            .map_err(RobotError::Collision)?;
         if let Some(height) = self.floor {
-            let in_cell =
-                UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [0.0, 0.0, height]);
+            let in_cell = UnitDualQuaternion::from_rotation_translation(
+                Quaternion::IDENTITY,
+                [0.0, 0.0, height],
+            );
             let floor = collide::Geometry::HalfSpace {
                 normal: [0.0, 0.0, 1.0],
             };

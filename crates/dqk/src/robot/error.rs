@@ -90,9 +90,7 @@ pub enum RobotError {
         message: String,
     },
     /// The chain has more free joints than the numerical solver handles.
-    #[error(
-        "the chain has {dof} moving joints; the numerical solver handles at most {max}"
-    )]
+    #[error("the chain has {dof} moving joints; the numerical solver handles at most {max}")]
     TooManyJoints {
         /// The chain's free joints.
         dof: usize,

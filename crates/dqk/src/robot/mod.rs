@@ -17,8 +17,8 @@ use dq_core::UnitDualQuaternion;
 
 pub use builder::RobotBuilder;
 pub use collision::CollisionReport;
-pub(crate) use error::{check_joints, check_rigid};
 pub use error::RobotError;
+pub(crate) use error::{check_joints, check_rigid};
 pub use solutions::{NoSolution, Solution, Solutions};
 pub use solver::IkSolver;
 pub use source::built_in_names;
@@ -86,7 +86,6 @@ impl Robot {
     /// let arm = dqk::Robot::builder("ur5").base("base_link").tip("flange").build().unwrap();
     /// assert_eq!(arm.chain().tip_link(), "flange");
     /// ```
-    #[must_use]
     pub fn builder(name: &str) -> RobotBuilder {
         RobotBuilder::new(source::Source::Named(name.to_owned()))
     }
@@ -97,7 +96,6 @@ impl Robot {
     /// let err = dqk::Robot::from_urdf_file("/no/such.urdf").build().unwrap_err();
     /// assert!(matches!(err, dqk::RobotError::File { .. }));
     /// ```
-    #[must_use]
     pub fn from_urdf_file(path: impl Into<PathBuf>) -> RobotBuilder {
         RobotBuilder::new(source::Source::File(path.into()))
     }
@@ -112,7 +110,6 @@ impl Robot {
     /// let arm = dqk::Robot::from_urdf_str(urdf).build().unwrap();
     /// assert_eq!((arm.name(), arm.dof()), ("one", 1));
     /// ```
-    #[must_use]
     pub fn from_urdf_str(urdf: &str) -> RobotBuilder {
         RobotBuilder::new(source::Source::Text(urdf.to_owned()))
     }
@@ -386,11 +383,7 @@ impl Robot {
         let initial = seed.unwrap_or(&zeros[..n]);
         let report = solver.solve(&self.chain, target, initial, out.next_joints(n))?;
         if report.converged {
-            out.commit(
-                None,
-                None,
-                report.position_error.max(report.rotation_error),
-            );
+            out.commit(None, None, report.position_error.max(report.rotation_error));
         } else {
             out.set_reason(Some(NoSolution::NotConverged {
                 restarts: report.restarts,
