@@ -81,6 +81,25 @@ struct RobotArgs {
     /// `--tcp 0,0,0.15,0,0,0`.
     #[arg(long, value_name = "x,y,z,rx,ry,rz", allow_hyphen_values = true)]
     tcp: Option<String>,
+    /// Hold a joint at a value (radians, metres for prismatic; repeatable): joint vectors
+    /// in and out then have only the other joints, e.g. `--lock wrist_3_joint=0`.
+    #[arg(long, value_name = "NAME=VALUE", value_parser = parse_lock, allow_hyphen_values = true)]
+    lock: Vec<(String, f64)>,
+}
+
+/// Parses `--lock NAME=VALUE`.
+fn parse_lock(text: &str) -> Result<(String, f64), String> {
+    let expected = || {
+        format!(
+            "expected NAME=VALUE (a joint name, `=`, its value in radians or metres), got `{text}`"
+        )
+    };
+    let (name, value) = text.split_once('=').ok_or_else(expected)?;
+    let value: f64 = value.trim().parse().map_err(|_| expected())?;
+    if name.is_empty() {
+        return Err(expected());
+    }
+    Ok((name.to_owned(), value))
 }
 
 /// Parses `--package NAME=DIR`.
@@ -108,6 +127,9 @@ impl RobotArgs {
         for (name, dir) in &self.package {
             builder = builder.package(name, dir.clone());
         }
+        for (name, value) in &self.lock {
+            builder = builder.lock(name, *value);
+        }
         if let Some(text) = &self.tcp {
             builder = builder.tcp(parse_tcp(text).map_err(CliError::Usage)?);
         }
@@ -128,6 +150,13 @@ impl RobotArgs {
     fn usage(&self, e: &RobotError) -> CliError {
         CliError::Usage(match e {
             RobotError::UnknownRobot { .. } | RobotError::File { .. } => format!("--robot: {e}"),
+            RobotError::Chain(
+                chain::ChainError::UnknownJoint { .. }
+                | chain::ChainError::LockFixedJoint { .. }
+                | chain::ChainError::LockTwice { .. }
+                | chain::ChainError::LockNotFinite { .. }
+                | chain::ChainError::LockOutsideLimits { .. },
+            ) => format!("--lock: {e}"),
             RobotError::Chain(_) | RobotError::Collision(_) => {
                 format!("--robot {}: {e}", self.robot)
             }

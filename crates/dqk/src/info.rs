@@ -23,6 +23,9 @@ pub struct ChainInfo {
     pub dof: usize,
     /// The moving joints, base to tip.
     pub joints: Vec<JointInfo>,
+    /// The joints held at a value (`--lock`), base to tip; absent from the JSON when none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub held: Vec<HeldInfo>,
     /// Every link frame the chain carries (also those fixed to a moving link), base to tip.
     pub links: Vec<String>,
     /// The inverse-kinematics solver.
@@ -43,6 +46,15 @@ pub struct JointInfo {
     pub axis: [f64; 3],
     /// `[lower, upper]` (radians or metres), when the joint has limits.
     pub limits: Option<[f64; 2]>,
+}
+
+/// A joint of [`ChainInfo`] held at a value.
+#[derive(Clone, Debug, Serialize)]
+pub struct HeldInfo {
+    /// The URDF joint name.
+    pub name: String,
+    /// The value it is held at (radians or metres).
+    pub value: f64,
 }
 
 /// Which IK solver applies, and why.
@@ -124,6 +136,14 @@ impl ChainInfo {
             tip: chain.tip_link().to_owned(),
             dof: chain.dof(),
             joints,
+            held: chain
+                .locked_joints()
+                .iter()
+                .map(|l| HeldInfo {
+                    name: l.name().to_owned(),
+                    value: l.value(),
+                })
+                .collect(),
             links: chain.links().iter().map(|l| l.name().to_owned()).collect(),
             ik: SolverInfo::of(robot),
         }
@@ -178,6 +198,9 @@ impl ChainInfo {
                 j.axis[2],
                 j.child_link
             )?;
+        }
+        for held in &self.held {
+            writeln!(out, "held:      {} = {}", held.name, held.value)?;
         }
         writeln!(out, "links:     {}", self.links.join(" "))
     }

@@ -31,6 +31,7 @@ pub struct RobotBuilder {
     source: Source,
     base: Option<String>,
     tip: Option<String>,
+    locks: Vec<(String, f64)>,
     tcp: UnitDualQuaternion,
     mount: UnitDualQuaternion,
     collision: CollisionSettings,
@@ -43,6 +44,7 @@ impl RobotBuilder {
             source,
             base: None,
             tip: None,
+            locks: Vec::new(),
             tcp: UnitDualQuaternion::IDENTITY,
             mount: UnitDualQuaternion::IDENTITY,
             collision: CollisionSettings::default(),
@@ -69,6 +71,26 @@ impl RobotBuilder {
     /// ```
     pub fn tip(mut self, link: &str) -> Self {
         self.tip = Some(link.to_owned());
+        self
+    }
+
+    /// Holds the joint `name` at `value` (radians, or metres for a prismatic joint;
+    /// repeatable): it is no longer one of the robot's joints, so joint vectors in and out
+    /// have one value less, and the solver is chosen for the joints left (a seven-joint arm
+    /// with one joint held can be a six-joint arm of the closed form).
+    ///
+    /// ```
+    /// let arm = dqk::Robot::builder("ur5").lock("wrist_3_joint", 0.5).build().unwrap();
+    /// assert_eq!(arm.dof(), 5);
+    /// let full = dqk::Robot::new("ur5").unwrap();
+    /// let q = [0.1, -1.2, 1.3, -0.4, 0.5];
+    /// let pose = full.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.5]).unwrap();
+    /// assert!(arm.fk(&q).unwrap().approx_eq(pose, 1e-15));
+    /// let err = dqk::Robot::builder("ur5").lock("elbow", 0.0).build().unwrap_err();
+    /// assert!(err.to_string().contains("elbow"));
+    /// ```
+    pub fn lock(mut self, name: &str, value: f64) -> Self {
+        self.locks.push((name.to_owned(), value));
         self
     }
 
@@ -178,7 +200,7 @@ impl RobotBuilder {
     ///
     /// # Errors
     /// [`RobotError::UnknownRobot`], [`RobotError::File`], [`RobotError::Chain`] (a bad
-    /// URDF, an unknown link), [`RobotError::NotRigid`] for a TCP or mounting that is not a
+    /// URDF, an unknown link, a joint that cannot be held), [`RobotError::NotRigid`] for a TCP or mounting that is not a
     /// rigid transform, [`RobotError::Floor`] for a non-finite floor, and with
     /// [`RobotBuilder::with_collision`] the errors of [`Robot::collision_model`].
     ///
@@ -192,8 +214,11 @@ impl RobotBuilder {
             return Err(RobotError::Floor { height });
         }
         let loaded = self.source.load()?;
-        let chain =
+        let mut chain =
             Chain::from_urdf_robot(&loaded.urdf, self.base.as_deref(), self.tip.as_deref())?;
+        if !self.locks.is_empty() {
+            chain = chain.with_locked_joints(&self.locks)?;
+        }
         let (solver, solver_reason) = solver::choose(&chain);
         let robot = Robot {
             name: loaded.name,

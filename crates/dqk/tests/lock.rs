@@ -1,0 +1,204 @@
+//! Held joints (`Robot::builder(..).lock`, `--lock NAME=VALUE`): joint vectors are the free
+//! joints only, FK equals the full arm's at the held value, IK answers for the joints left
+//! (the closed form again for a UR arm on a rail with the rail held).
+
+mod common;
+use common::*;
+
+use dqk::Robot;
+
+/// The UR5 on a linear rail along x: seven joints from `rail` to `tool0`.
+fn ur5_on_a_rail() -> String {
+    let urdf = std::fs::read_to_string(robot_file("ur5.urdf")).unwrap_or_else(|e| panic!("{e}"));
+    let rail = r#"  <link name="rail"/>
+  <joint name="rail_joint" type="prismatic">
+    <parent link="rail"/><child link="base_link"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="-2" upper="2" effort="100" velocity="1"/>
+  </joint>
+</robot>"#;
+    urdf.replace("</robot>", rail)
+}
+
+#[test]
+fn a_held_rail_leaves_a_ur_arm_for_the_closed_form() {
+    let urdf = ur5_on_a_rail();
+    let free = Robot::from_urdf_str(&urdf)
+        .base("rail")
+        .build()
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((free.dof(), free.solver().name()), (7, "numeric"));
+    let held = Robot::from_urdf_str(&urdf)
+        .base("rail")
+        .lock("rail_joint", 0.3)
+        .build()
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(held.dof(), 6);
+    assert!(
+        matches!(held.solver(), dqk::IkSolver::Ur(_)),
+        "{}",
+        held.solver_reason()
+    );
+    let q = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
+    let full: Vec<f64> = std::iter::once(0.3).chain(q).collect();
+    let pose = held.fk(&q).unwrap_or_else(|e| panic!("{e}"));
+    assert!(pose.approx_eq(free.fk(&full).unwrap_or_else(|e| panic!("{e}")), 1e-15));
+    let solutions = held.ik(&pose).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(solutions.len(), 8);
+    assert!(solutions.iter().any(|s| max_diff(s.joints(), &q) < 1e-9));
+    assert_eq!(held.chain().locked_joints()[0].name(), "rail_joint");
+}
+
+#[test]
+fn fk_ik_check_and_info_take_the_free_joints_only() {
+    let q5 = [0.1, -1.2, 1.3, -0.4, 0.5];
+    let q6 = [0.1, -1.2, 1.3, -0.4, 0.5, 0.7];
+    let lock = ["--lock", "wrist_3_joint=0.7"];
+    let fk = |joints: &[f64], extra: &[&str]| {
+        let q = csv(joints);
+        let mut args = vec!["fk", "--robot", "ur5", "--joints", &q];
+        args.extend_from_slice(extra);
+        let run = dqk(&args, "");
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        run.json()
+    };
+    let held = fk(&q5, &lock);
+    let full = fk(&q6, &[]);
+    assert!(
+        max_diff(
+            &numbers(&held["translation"]),
+            &numbers(&full["translation"])
+        ) < 1e-15
+    );
+    assert!(max_diff(&numbers(&held["rotation"]), &numbers(&full["rotation"])) < 1e-15);
+
+    // Six values for a five-joint arm: a usage error naming the free joints.
+    let wrong = dqk(
+        &[
+            "fk",
+            "--robot",
+            "ur5",
+            "--joints",
+            &csv(&q6),
+            "--lock",
+            "wrist_3_joint=0.7",
+        ],
+        "",
+    );
+    assert_eq!(wrong.code, 2);
+    assert!(
+        wrong.stderr.contains("expected 5 values, got 6"),
+        "{}",
+        wrong.stderr
+    );
+    assert!(!wrong.stderr.contains("wrist_3_joint"), "{}", wrong.stderr);
+
+    // IK of the held arm: the numerical solver, five joints that reproduce the pose.
+    let mut pose = numbers(&held["translation"]);
+    pose.extend(numbers(&held["rotation"]));
+    let (pose, seed) = (csv(&pose), csv(&q5.map(|v| v + 0.05)));
+    let ik = dqk(
+        &[
+            "ik",
+            "--robot",
+            "ur5",
+            "--pose",
+            &pose,
+            "--seed",
+            &seed,
+            "--lock",
+            "wrist_3_joint=0.7",
+        ],
+        "",
+    );
+    assert_eq!(ik.code, 0, "{}", ik.stderr);
+    let v = ik.json();
+    assert_eq!(v["solver"], "numeric");
+    let joints = numbers(&v["solutions"][0]["joints"]);
+    assert_eq!(joints.len(), 5);
+    let back = fk(&joints, &lock);
+    assert!(
+        max_diff(
+            &numbers(&back["translation"]),
+            &numbers(&held["translation"])
+        ) < 1e-9
+    );
+
+    let check = dqk(
+        &[
+            "check",
+            "--robot",
+            "ur5",
+            "--joints",
+            &csv(&q5),
+            "--lock",
+            "wrist_3_joint=0.7",
+        ],
+        "",
+    );
+    assert_eq!(check.code, 0, "{}", check.stderr);
+    assert_eq!(check.json()["collides"], false);
+
+    let info = dqk(
+        &["info", "--robot", "ur5", "--lock", "wrist_3_joint=0.7"],
+        "",
+    );
+    assert_eq!(info.code, 0, "{}", info.stderr);
+    let v = info.json();
+    assert_eq!(v["dof"], 5);
+    assert_eq!(v["held"][0]["name"], "wrist_3_joint");
+    assert_eq!(v["held"][0]["value"], 0.7);
+    let text = dqk(
+        &[
+            "info",
+            "--robot",
+            "ur5",
+            "--lock",
+            "wrist_3_joint=0.7",
+            "--text",
+        ],
+        "",
+    );
+    assert!(
+        text.stdout.contains("held:      wrist_3_joint = 0.7"),
+        "{}",
+        text.stdout
+    );
+    // Nothing held: no "held" key (the JSON of earlier versions).
+    assert!(
+        dqk(&["info", "--robot", "ur5"], "")
+            .json()
+            .get("held")
+            .is_none()
+    );
+}
+
+#[test]
+fn bad_locks_are_usage_errors_naming_the_flag() {
+    for (lock, needle) in [
+        ("elbow=0", "no joint `elbow`"),
+        ("base_link-base_fixed_joint=0", "fixed"),
+        ("elbow_joint=9", "elbow_joint"),
+        ("elbow_joint", "NAME=VALUE"),
+        ("elbow_joint=x", "NAME=VALUE"),
+        ("=1", "NAME=VALUE"),
+    ] {
+        let run = dqk(&["info", "--robot", "ur5", "--lock", lock], "");
+        assert_eq!(run.code, 2, "{lock}: {}", run.stderr);
+        assert!(run.stderr.contains("--lock"), "{lock}: {}", run.stderr);
+        assert!(run.stderr.contains(needle), "{lock}: {}", run.stderr);
+    }
+    let twice = dqk(
+        &[
+            "info",
+            "--robot",
+            "ur5",
+            "--lock",
+            "elbow_joint=0",
+            "--lock",
+            "elbow_joint=0.1",
+        ],
+        "",
+    );
+    assert_eq!(twice.code, 2, "{}", twice.stderr);
+}
