@@ -68,7 +68,7 @@ pub use ur_analytic::{Branch, Sign, Singularity, Unreachable};
 /// ```
 pub mod prelude {
     pub use crate::{
-        Branch, CollisionReport, IkSolver, MeshMode, NoSolution, PathOptions, Quaternion, Robot,
-        RobotBuilder, RobotError, Singularity, Solution, Solutions, UnitDualQuaternion,
+        Branch, CollisionReport, IkSolver, MeshMode, NoSolution, Path, PathOptions, Quaternion,
+        Robot, RobotBuilder, RobotError, Singularity, Solution, Solutions, UnitDualQuaternion,
     };
 }

@@ -49,42 +49,33 @@ fn a_held_rail_leaves_a_ur_arm_for_the_closed_form() {
     assert_eq!(held.chain().locked_joints()[0].name(), "rail_joint");
 }
 
+/// Runs `dqk SUBCOMMAND --robot ur5 ARGS… --lock wrist_3_joint=0.7`.
+fn held_ur5(subcommand: &str, args: &[&str]) -> Run {
+    let mut all = vec![subcommand, "--robot", "ur5"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--lock", "wrist_3_joint=0.7"]);
+    dqk(&all, "")
+}
+
+/// The FK answer's translation and rotation as one list.
+fn pose_of(answer: &serde_json::Value) -> Vec<f64> {
+    let mut pose = numbers(&answer["translation"]);
+    pose.extend(numbers(&answer["rotation"]));
+    pose
+}
+
 #[test]
 fn fk_ik_check_and_info_take_the_free_joints_only() {
     let q5 = [0.1, -1.2, 1.3, -0.4, 0.5];
     let q6 = [0.1, -1.2, 1.3, -0.4, 0.5, 0.7];
-    let lock = ["--lock", "wrist_3_joint=0.7"];
-    let fk = |joints: &[f64], extra: &[&str]| {
-        let q = csv(joints);
-        let mut args = vec!["fk", "--robot", "ur5", "--joints", &q];
-        args.extend_from_slice(extra);
-        let run = dqk(&args, "");
-        assert_eq!(run.code, 0, "{}", run.stderr);
-        run.json()
-    };
-    let held = fk(&q5, &lock);
-    let full = fk(&q6, &[]);
-    assert!(
-        max_diff(
-            &numbers(&held["translation"]),
-            &numbers(&full["translation"])
-        ) < 1e-15
-    );
-    assert!(max_diff(&numbers(&held["rotation"]), &numbers(&full["rotation"])) < 1e-15);
+    let held = held_ur5("fk", &["--joints", &csv(&q5)]);
+    assert_eq!(held.code, 0, "{}", held.stderr);
+    let held = pose_of(&held.json());
+    let full = pose_of(&dqk(&["fk", "--robot", "ur5", "--joints", &csv(&q6)], "").json());
+    assert!(max_diff(&held, &full) < 1e-15, "{held:?} {full:?}");
 
-    // Six values for a five-joint arm: a usage error naming the free joints.
-    let wrong = dqk(
-        &[
-            "fk",
-            "--robot",
-            "ur5",
-            "--joints",
-            &csv(&q6),
-            "--lock",
-            "wrist_3_joint=0.7",
-        ],
-        "",
-    );
+    // Six values for a five-joint arm: a usage error naming the free joints only.
+    let wrong = held_ur5("fk", &["--joints", &csv(&q6)]);
     assert_eq!(wrong.code, 2);
     assert!(
         wrong.stderr.contains("expected 5 values, got 6"),
@@ -94,83 +85,35 @@ fn fk_ik_check_and_info_take_the_free_joints_only() {
     assert!(!wrong.stderr.contains("wrist_3_joint"), "{}", wrong.stderr);
 
     // IK of the held arm: the numerical solver, five joints that reproduce the pose.
-    let mut pose = numbers(&held["translation"]);
-    pose.extend(numbers(&held["rotation"]));
-    let (pose, seed) = (csv(&pose), csv(&q5.map(|v| v + 0.05)));
-    let ik = dqk(
-        &[
-            "ik",
-            "--robot",
-            "ur5",
-            "--pose",
-            &pose,
-            "--seed",
-            &seed,
-            "--lock",
-            "wrist_3_joint=0.7",
-        ],
-        "",
-    );
+    let seed = csv(&q5.map(|v| v + 0.05));
+    let ik = held_ur5("ik", &["--pose", &csv(&held), "--seed", &seed]);
     assert_eq!(ik.code, 0, "{}", ik.stderr);
     let v = ik.json();
     assert_eq!(v["solver"], "numeric");
     let joints = numbers(&v["solutions"][0]["joints"]);
     assert_eq!(joints.len(), 5);
-    let back = fk(&joints, &lock);
-    assert!(
-        max_diff(
-            &numbers(&back["translation"]),
-            &numbers(&held["translation"])
-        ) < 1e-9
-    );
+    let back = pose_of(&held_ur5("fk", &["--joints", &csv(&joints)]).json());
+    assert!(max_diff(&back[..3], &held[..3]) < 1e-9);
 
-    let check = dqk(
-        &[
-            "check",
-            "--robot",
-            "ur5",
-            "--joints",
-            &csv(&q5),
-            "--lock",
-            "wrist_3_joint=0.7",
-        ],
-        "",
-    );
+    let check = held_ur5("check", &["--joints", &csv(&q5)]);
     assert_eq!(check.code, 0, "{}", check.stderr);
     assert_eq!(check.json()["collides"], false);
 
-    let info = dqk(
-        &["info", "--robot", "ur5", "--lock", "wrist_3_joint=0.7"],
-        "",
-    );
+    let info = held_ur5("info", &[]);
     assert_eq!(info.code, 0, "{}", info.stderr);
     let v = info.json();
     assert_eq!(v["dof"], 5);
     assert_eq!(v["held"][0]["name"], "wrist_3_joint");
     assert_eq!(v["held"][0]["value"], 0.7);
-    let text = dqk(
-        &[
-            "info",
-            "--robot",
-            "ur5",
-            "--lock",
-            "wrist_3_joint=0.7",
-            "--text",
-        ],
-        "",
-    );
+    let text = held_ur5("info", &["--text"]);
     assert!(
         text.stdout.contains("held:      wrist_3_joint = 0.7"),
         "{}",
         text.stdout
     );
     // Nothing held: no "held" key (the JSON of earlier versions).
-    assert!(
-        dqk(&["info", "--robot", "ur5"], "")
-            .json()
-            .get("held")
-            .is_none()
-    );
+    let plain = dqk(&["info", "--robot", "ur5"], "").json();
+    assert!(plain.get("held").is_none());
 }
 
 #[test]

@@ -223,3 +223,19 @@ fn a_robot_loads_from_a_file_or_text_alike() {
     }
     assert_eq!(from_file.name(), path);
 }
+
+#[test]
+fn a_robot_is_shared_between_threads() {
+    fn shareable<T: Send + Sync + Clone>(_: &T) {}
+    let arm = Robot::new("ur5").unwrap();
+    shareable(&arm);
+    // Workers build the lazy collision model at once; each sees the same verdicts.
+    let q = [0.0, -1.57, 3.1, 0.0, 0.0, 0.0];
+    let verdicts: Vec<bool> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..4)
+            .map(|_| s.spawn(|| arm.check(&q).unwrap().collides()))
+            .collect();
+        workers.into_iter().map(|w| w.join().unwrap()).collect()
+    });
+    assert_eq!(verdicts, vec![true; 4]);
+}
