@@ -26,6 +26,9 @@ pub struct ChainInfo {
     /// The joints held at a value (`--lock`), base to tip; absent from the JSON when none.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub held: Vec<HeldInfo>,
+    /// The tool centre point (`--tcp`) as `[x, y, z, rx, ry, rz]`; absent when none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tcp: Option<[f64; 6]>,
     /// Every link frame the chain carries (also those fixed to a moving link), base to tip.
     pub links: Vec<String>,
     /// The inverse-kinematics solver.
@@ -144,6 +147,11 @@ impl ChainInfo {
                     value: l.value(),
                 })
                 .collect(),
+            tcp: (robot.tcp() != dq_core::UnitDualQuaternion::IDENTITY).then(|| {
+                let [x, y, z] = robot.tcp().translation();
+                let [rx, ry, rz] = crate::pose::rotation_vector(&robot.tcp());
+                [x, y, z, rx, ry, rz]
+            }),
             links: chain.links().iter().map(|l| l.name().to_owned()).collect(),
             ik: SolverInfo::of(robot),
         }
@@ -198,6 +206,13 @@ impl ChainInfo {
                 j.axis[2],
                 j.child_link
             )?;
+        }
+        if let Some(tcp) = self.tcp {
+            write!(out, "tcp (m, rad):")?;
+            write_titles(out, &["x", "y", "z", "rx", "ry", "rz"])?;
+            write!(out, "\n              ")?;
+            write_columns(out, &tcp)?;
+            writeln!(out)?;
         }
         for held in &self.held {
             writeln!(out, "held:      {} = {}", held.name, held.value)?;

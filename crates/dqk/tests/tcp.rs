@@ -106,3 +106,17 @@ fn bad_tcp_values_are_usage_errors_on_every_subcommand() {
         }
     }
 }
+
+#[test]
+fn info_shows_the_tcp_it_was_given() {
+    let run = dqk(&["info", "--robot", "ur5", "--tcp", TCP], "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let v = run.json();
+    let given = [0.01, -0.02, 0.15, 0.1, -0.2, 0.3];
+    assert!(max_diff(&numbers(&v["tcp"]), &given) < 1e-15, "{v}");
+    assert_eq!(v["ik"]["solver"], "closed-form");
+    let text = dqk(&["info", "--robot", "ur5", "--tcp", TCP, "--text"], "");
+    assert!(text.stdout.contains("tcp (m, rad):"), "{}", text.stdout);
+    let plain = dqk(&["info", "--robot", "ur5"], "").json();
+    assert!(plain.get("tcp").is_none());
+}
