@@ -17,7 +17,8 @@ use ur_analytic::{SolvePath, UrSolver};
 #[non_exhaustive]
 pub enum IkSolver {
     /// The UR closed form (every branch, exact or refined on a calibrated chain): a UR-type
-    /// arm of six free joints.
+    /// arm of six free joints. Boxed: the solver carries its calibrated chain and is far
+    /// larger than the other variants.
     Ur(Box<UrSolver>),
     /// Damped least squares with restarts: any other serial arm, one solution per request.
     Numeric(NumericIk),
