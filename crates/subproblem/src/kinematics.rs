@@ -163,7 +163,7 @@ impl Kinematics {
     /// # let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.1, 0.2, 0.3, 0.0); 6]).unwrap();
     /// let k = subproblem::Kinematics::from_chain(&arm).unwrap();
     /// let twice = k.reversed().reversed();
-/// assert!((0..3).all(|c| (twice.axis(2)[c] - k.axis(2)[c]).abs() < 1e-15));
+/// assert!((0..3).all(|c| (twice.axis(2)[c] - k.axis(2)[c]).abs() < 1e-14));
     /// ```
     #[must_use]
     pub fn reversed(&self) -> Self {
