@@ -1,0 +1,126 @@
+//! The Newton polish of a closed-form branch on the chain's own forward kinematics: the
+//! closed form works on the lines detected within a tolerance, and rounding in it can leave
+//! more than the residual a solution must reach; a few Gauss–Newton steps with the chain's
+//! geometric Jacobian close the gap (quadratically, from a start this close).
+
+use chain::Chain;
+use dq_core::UnitDualQuaternion;
+
+use crate::kinematics::FAMILY_DOF;
+
+/// The residual a returned solution must reach.
+pub const RESIDUAL_TOLERANCE: f64 = 1e-12;
+
+/// Residual below which polishing stops: rounding of the forward kinematics itself.
+const ROUNDING: f64 = 1e-15;
+
+/// Most Newton steps per branch: a start within 1e-6 converges in three.
+const MAX_STEPS: usize = 8;
+
+/// The residual of `q` against `target`: the larger of the position error and the rotation
+/// angle, and the six-vector that moves the tip there (translation, then rotation vector),
+/// with the chain's Jacobian at `q`.
+fn error_and_jacobian(
+    chain: &Chain,
+    target: &UnitDualQuaternion,
+    q: &[f64; FAMILY_DOF],
+    jacobian: &mut [[f64; 6]; FAMILY_DOF],
+) -> Option<(f64, [f64; 6])> {
+    let pose = chain.jacobian(q, jacobian).ok()?;
+    let (angle, distance) = pose.distance(*target);
+    let (pt, pp) = (target.translation(), pose.translation());
+    // target = e · pose with e's rotation in the base frame: e = target · pose⁻¹.
+    let mut e = target.rotation() * pose.rotation().conjugate();
+    if e.w < 0.0 {
+        e = -e;
+    }
+    let v = e.vector();
+    let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let factor = if s > 1e-300 {
+        2.0 * dq_core::atan2(s, e.w) / s
+    } else {
+        2.0
+    };
+    let error = [
+        pt[0] - pp[0],
+        pt[1] - pp[1],
+        pt[2] - pp[2],
+        v[0] * factor,
+        v[1] * factor,
+        v[2] * factor,
+    ];
+    Some((angle.max(distance), error))
+}
+
+/// Solves `(JᵀJ + μI) dq = Jᵀe` by Gaussian elimination with partial pivoting; the small
+/// damping keeps a step finite at a singular configuration.
+fn damped_step(jacobian: &[[f64; 6]; FAMILY_DOF], error: &[f64; 6]) -> [f64; FAMILY_DOF] {
+    let mut a = [[0.0; FAMILY_DOF + 1]; FAMILY_DOF];
+    let mut trace = 0.0;
+    for i in 0..FAMILY_DOF {
+        for j in 0..FAMILY_DOF {
+            a[i][j] = (0..6).map(|r| jacobian[i][r] * jacobian[j][r]).sum();
+        }
+        a[i][FAMILY_DOF] = (0..6).map(|r| jacobian[i][r] * error[r]).sum();
+        trace += a[i][i];
+    }
+    let mu = 1e-14 * trace / FAMILY_DOF as f64;
+    for (i, row) in a.iter_mut().enumerate() {
+        row[i] += mu;
+    }
+    for col in 0..FAMILY_DOF {
+        let pivot = (col..FAMILY_DOF)
+            .max_by(|&x, &y| a[x][col].abs().total_cmp(&a[y][col].abs()))
+            .unwrap_or(col);
+        a.swap(col, pivot);
+        let p = a[col][col];
+        if p == 0.0 {
+            continue;
+        }
+        for r in col + 1..FAMILY_DOF {
+            let f = a[r][col] / p;
+            for c in col..=FAMILY_DOF {
+                a[r][c] -= f * a[col][c];
+            }
+        }
+    }
+    let mut x = [0.0; FAMILY_DOF];
+    for i in (0..FAMILY_DOF).rev() {
+        let tail: f64 = (i + 1..FAMILY_DOF).map(|c| a[i][c] * x[c]).sum();
+        x[i] = if a[i][i] == 0.0 {
+            0.0
+        } else {
+            (a[i][FAMILY_DOF] - tail) / a[i][i]
+        };
+    }
+    x
+}
+
+/// Polishes `q` towards `target` on `chain` and returns the final residual (`f64::INFINITY`
+/// if the chain rejects the values, e.g. NaN). Stops at rounding, after [`MAX_STEPS`], or
+/// when a step no longer helps, keeping the best values seen.
+pub(crate) fn polish(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; FAMILY_DOF]) -> f64 {
+    let mut jacobian = [[0.0; 6]; FAMILY_DOF];
+    let Some((mut best, mut error)) = error_and_jacobian(chain, target, q, &mut jacobian) else {
+        return f64::INFINITY;
+    };
+    for _ in 0..MAX_STEPS {
+        if best <= ROUNDING {
+            break;
+        }
+        let step = damped_step(&jacobian, &error);
+        let mut next = *q;
+        for (x, d) in next.iter_mut().zip(step) {
+            *x += d;
+        }
+        match error_and_jacobian(chain, target, &next, &mut jacobian) {
+            Some((residual, e)) if residual < best => {
+                *q = next;
+                best = residual;
+                error = e;
+            }
+            _ => break,
+        }
+    }
+    best
+}

@@ -1,0 +1,239 @@
+//! The generic solver: a chain's family, detected once, and its closed form polished on the
+//! chain itself.
+
+use chain::Chain;
+use dq_core::UnitDualQuaternion;
+
+use crate::candidates::{Candidates, Target};
+use crate::family::{DetectionTolerance, Family, detect};
+use crate::kinematics::{FAMILY_DOF, Kinematics};
+use crate::polish::{RESIDUAL_TOLERANCE, polish};
+use crate::solution::{JointSolution, JointSolutions, NoSolution};
+use crate::vector::{mul_mtv, neg, quaternion_matrix, transpose};
+use crate::{NotDecomposable, spherical, three_parallel};
+
+/// How far a pose's rotation quaternion may be from unit length (a normalised quaternion
+/// is within a few 1e-16).
+const UNIT_TOLERANCE: f64 = 1e-9;
+
+/// Two branches closer than this in every joint (radians, modulo 2π) are one.
+const SAME_BRANCH: f64 = 1e-9;
+
+/// `a` in `(−π, π]`.
+fn wrap(a: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let w = a - TAU * (a / TAU).round();
+    if w <= -PI { w + TAU } else { w }
+}
+
+fn same_branch(a: &[f64; FAMILY_DOF], b: &[f64; FAMILY_DOF]) -> bool {
+    a.iter().zip(b).all(|(x, y)| wrap(x - y).abs() < SAME_BRANCH)
+}
+
+/// Closed-form inverse kinematics of any six-revolute chain of a [`Family`]: every branch,
+/// each polished on the chain's own forward kinematics to [`RESIDUAL_TOLERANCE`].
+///
+/// ```
+/// use chain::{Chain, DhConvention, DhJoint};
+/// use std::f64::consts::FRAC_PI_2;
+/// use subproblem::GenericSolver;
+/// // A Puma-like arm: axes 2 ∥ 3 and a spherical wrist.
+/// let arm = Chain::from_dh(DhConvention::Standard, &[
+///     DhJoint::revolute(0.0, 0.0, FRAC_PI_2, 0.0),
+///     DhJoint::revolute(0.0, 0.43, 0.0, 0.0),
+///     DhJoint::revolute(0.15, 0.02, -FRAC_PI_2, 0.0),
+///     DhJoint::revolute(0.43, 0.0, FRAC_PI_2, 0.0),
+///     DhJoint::revolute(0.0, 0.0, -FRAC_PI_2, 0.0),
+///     DhJoint::revolute(0.06, 0.0, 0.0, 0.0),
+/// ]).unwrap();
+/// let solver = GenericSolver::from_chain(&arm).unwrap();
+/// let q = [0.3, -0.4, 0.5, 0.6, -0.7, 0.8];
+/// let pose = arm.fk(&q).unwrap();
+/// let found = solver.solve(&pose);
+/// assert_eq!(found.len(), 8);
+/// assert!(found.iter().all(|s| s.residual <= 1e-12));
+/// assert!(found.iter().any(|s| (0..6).all(|i| (s.q[i] - q[i]).abs() < 1e-9)));
+/// ```
+#[derive(Clone, Debug)]
+pub struct GenericSolver {
+    chain: Chain,
+    family: Family,
+    /// The lines of the solving direction, points of meeting axes at their meeting point.
+    kinematics: Kinematics,
+}
+
+impl GenericSolver {
+    /// Detects the chain's family with [`DetectionTolerance::default`].
+    ///
+    /// # Errors
+    /// [`NotDecomposable`]: a prismatic joint, not six joints, or no family.
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// let skew = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.1, 0.2, 0.3, 0.0); 6]).unwrap();
+    /// let err = subproblem::GenericSolver::from_chain(&skew).unwrap_err();
+    /// assert!(err.to_string().starts_with("no closed-form family"));
+    /// ```
+    pub fn from_chain(chain: &Chain) -> Result<Self, NotDecomposable> {
+        Self::from_chain_with_tolerance(chain, DetectionTolerance::default())
+    }
+
+    /// [`GenericSolver::from_chain`] with explicit detection tolerances.
+    ///
+    /// # Errors
+    /// As [`GenericSolver::from_chain`].
+    ///
+    /// ```
+    /// use chain::{Chain, DhConvention, DhJoint};
+    /// use subproblem::{DetectionTolerance, GenericSolver};
+    /// let skew = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.1, 0.2, 0.3, 0.0); 6]).unwrap();
+    /// let strict = DetectionTolerance { angle: 1e-12, distance: 1e-12 };
+    /// assert!(GenericSolver::from_chain_with_tolerance(&skew, strict).is_err());
+    /// ```
+    pub fn from_chain_with_tolerance(
+        chain: &Chain,
+        tolerance: DetectionTolerance,
+    ) -> Result<Self, NotDecomposable> {
+        let lines = Kinematics::from_chain(chain)?;
+        let (family, kinematics) = detect(&lines, tolerance)?;
+        Ok(Self {
+            chain: chain.clone(),
+            family,
+            kinematics,
+        })
+    }
+
+    /// The detected family (its Display is the reason to show a user).
+    ///
+    /// ```
+    /// # use chain::{Chain, DhConvention, DhJoint};
+    /// # use std::f64::consts::FRAC_PI_2;
+    /// # let arm = Chain::from_dh(DhConvention::Standard, &[
+    /// #     DhJoint::revolute(0.0, 0.0, FRAC_PI_2, 0.0), DhJoint::revolute(0.0, 0.43, 0.0, 0.0),
+    /// #     DhJoint::revolute(0.15, 0.02, -FRAC_PI_2, 0.0), DhJoint::revolute(0.43, 0.0, FRAC_PI_2, 0.0),
+    /// #     DhJoint::revolute(0.0, 0.0, -FRAC_PI_2, 0.0), DhJoint::revolute(0.06, 0.0, 0.0, 0.0)]).unwrap();
+    /// let solver = subproblem::GenericSolver::from_chain(&arm).unwrap();
+    /// assert!(solver.family().to_string().starts_with("spherical wrist"));
+    /// ```
+    #[must_use]
+    pub fn family(&self) -> Family {
+        self.family
+    }
+
+    /// The chain the solutions are checked on.
+    ///
+    /// ```
+    /// # use chain::{Chain, DhConvention, DhJoint};
+    /// # use std::f64::consts::FRAC_PI_2;
+    /// # let arm = Chain::from_dh(DhConvention::Standard, &[
+    /// #     DhJoint::revolute(0.0, 0.0, FRAC_PI_2, 0.0), DhJoint::revolute(0.0, 0.43, 0.0, 0.0),
+    /// #     DhJoint::revolute(0.15, 0.02, -FRAC_PI_2, 0.0), DhJoint::revolute(0.43, 0.0, FRAC_PI_2, 0.0),
+    /// #     DhJoint::revolute(0.0, 0.0, -FRAC_PI_2, 0.0), DhJoint::revolute(0.06, 0.0, 0.0, 0.0)]).unwrap();
+    /// let solver = subproblem::GenericSolver::from_chain(&arm).unwrap();
+    /// assert_eq!(solver.chain().dof(), 6);
+    /// ```
+    #[must_use]
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// Every branch for `pose`, a free joint of a singular pose at 0.
+    ///
+    /// ```
+    /// # use chain::{Chain, DhConvention, DhJoint};
+    /// # use std::f64::consts::FRAC_PI_2;
+    /// # let arm = Chain::from_dh(DhConvention::Standard, &[
+    /// #     DhJoint::revolute(0.0, 0.0, FRAC_PI_2, 0.0), DhJoint::revolute(0.0, 0.43, 0.0, 0.0),
+    /// #     DhJoint::revolute(0.15, 0.02, -FRAC_PI_2, 0.0), DhJoint::revolute(0.43, 0.0, FRAC_PI_2, 0.0),
+    /// #     DhJoint::revolute(0.0, 0.0, -FRAC_PI_2, 0.0), DhJoint::revolute(0.06, 0.0, 0.0, 0.0)]).unwrap();
+    /// let solver = subproblem::GenericSolver::from_chain(&arm).unwrap();
+    /// let far = dq_core::UnitDualQuaternion::from_rotation_translation(
+    ///     dq_core::Quaternion::IDENTITY, [5.0, 0.0, 0.0]);
+    /// let none = solver.solve(&far);
+    /// assert!(none.is_empty() && none.reason().is_some());
+    /// ```
+    #[must_use]
+    pub fn solve(&self, pose: &UnitDualQuaternion) -> JointSolutions {
+        let mut out = JointSolutions::new();
+        self.solve_into(pose, &[0.0; FAMILY_DOF], &mut out);
+        out
+    }
+
+    /// Every branch for `pose` into `out` (emptied first; nothing allocates): joint values
+    /// in chain order in `(−π, π]`, each with its residual on the chain's forward kinematics
+    /// (at most [`RESIDUAL_TOLERANCE`]), no two the same. A joint left free by a singular
+    /// pose (wrist, shoulder, elbow) takes `seed`'s value. When there is none,
+    /// [`JointSolutions::reason`] says why.
+    ///
+    /// ```
+    /// # use chain::{Chain, DhConvention, DhJoint};
+    /// # use std::f64::consts::FRAC_PI_2;
+    /// # let arm = Chain::from_dh(DhConvention::Standard, &[
+    /// #     DhJoint::revolute(0.0, 0.0, FRAC_PI_2, 0.0), DhJoint::revolute(0.0, 0.43, 0.0, 0.0),
+    /// #     DhJoint::revolute(0.15, 0.02, -FRAC_PI_2, 0.0), DhJoint::revolute(0.43, 0.0, FRAC_PI_2, 0.0),
+    /// #     DhJoint::revolute(0.0, 0.0, -FRAC_PI_2, 0.0), DhJoint::revolute(0.06, 0.0, 0.0, 0.0)]).unwrap();
+    /// let solver = subproblem::GenericSolver::from_chain(&arm).unwrap();
+    /// // Joint 5 at 0: joints 4 and 6 turn about one line; joint 4 takes the seed's 0.25.
+    /// let pose = arm.fk(&[0.1, 0.2, 0.3, 0.0, 0.0, 0.5]).unwrap();
+    /// let mut out = subproblem::JointSolutions::new();
+    /// solver.solve_into(&pose, &[0.0, 0.0, 0.0, 0.25, 0.0, 0.0], &mut out);
+    /// assert!(!out.is_empty() && out.iter().any(|s| (s.q[3] - 0.25).abs() < 1e-9));
+    /// ```
+    pub fn solve_into(
+        &self,
+        pose: &UnitDualQuaternion,
+        seed: &[f64; FAMILY_DOF],
+        out: &mut JointSolutions,
+    ) {
+        out.clear();
+        let (real, dual) = (pose.real().to_array(), pose.dual().to_array());
+        if !real.iter().chain(&dual).all(|x| x.is_finite()) {
+            out.set_reason(NoSolution::PoseNotFinite);
+            return;
+        }
+        let norm = real.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > UNIT_TOLERANCE {
+            out.set_reason(NoSolution::PoseNotUnit { norm });
+            return;
+        }
+        let reversed = self.family.is_reversed();
+        let mut r = quaternion_matrix(real.map(|x| x / norm));
+        let mut p = pose.translation();
+        let mut seed_here = *seed;
+        if reversed {
+            p = neg(mul_mtv(&r, p));
+            r = transpose(&r);
+            seed_here.reverse();
+        }
+        let target = Target::new(&self.kinematics, &r, p);
+        let mut candidates = Candidates::new();
+        match self.family {
+            Family::SphericalWrist { shoulder, .. } => {
+                spherical::solve(&self.kinematics, shoulder, &target, &seed_here, &mut candidates);
+            }
+            Family::ThreeParallel { .. } => {
+                three_parallel::solve(&self.kinematics, &target, &seed_here, &mut candidates);
+            }
+        }
+        for raw in candidates.as_slice() {
+            let mut q = *raw;
+            if reversed {
+                q.reverse();
+            }
+            let residual = polish(&self.chain, pose, &mut q);
+            if !(residual <= RESIDUAL_TOLERANCE) {
+                continue;
+            }
+            let q = q.map(wrap);
+            if out.iter().any(|s| same_branch(&s.q, &q)) {
+                continue;
+            }
+            out.push(JointSolution { q, residual });
+        }
+        if out.is_empty() {
+            out.set_reason(NoSolution::Unreachable {
+                tolerance: RESIDUAL_TOLERANCE,
+            });
+        }
+    }
+}
