@@ -1,0 +1,62 @@
+//! Random instances for the subproblems' tests: proptest strategies and seeded generators.
+
+use super::vector::{Vec3, norm, scale};
+use proptest::prelude::*;
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+
+/// A vector with components in [−2, 2].
+pub fn point() -> impl Strategy<Value = Vec3> {
+    [-2.0..2.0_f64, -2.0..2.0_f64, -2.0..2.0_f64]
+}
+
+/// A unit vector (directions from a cube, normalised; near-zero draws are rejected).
+pub fn unit() -> impl Strategy<Value = Vec3> {
+    [-1.0..1.0_f64, -1.0..1.0_f64, -1.0..1.0_f64]
+        .prop_filter("long enough to normalise", |v| norm(*v) > 0.1)
+        .prop_map(|v| scale(1.0 / norm(v), v))
+}
+
+/// An angle in (−π, π).
+pub fn angle() -> impl Strategy<Value = f64> {
+    -std::f64::consts::PI..std::f64::consts::PI
+}
+
+/// The distance between two angles on the circle, in [0, π].
+pub fn angle_gap(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// A seeded generator of random instances, for bulk loops too slow for proptest.
+pub struct Instances(Pcg64);
+
+impl Instances {
+    /// The generator for `seed`.
+    pub fn new(seed: u64) -> Self {
+        Self(Pcg64::seed_from_u64(seed))
+    }
+
+    /// A vector with components in [−2, 2].
+    pub fn point(&mut self) -> Vec3 {
+        [0, 1, 2].map(|_| self.0.random_range(-2.0..2.0))
+    }
+
+    /// A unit vector.
+    pub fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = [0, 1, 2].map(|_| self.0.random_range(-1.0..1.0));
+            if norm(v) > 0.1 {
+                return scale(1.0 / norm(v), v);
+            }
+        }
+    }
+}
+
+/// The smallest value of `f` on a grid of `n` angles over the circle and at `theta ± δ` for a
+/// few small `δ`: a least-squares `theta` must do at least as well as all of them.
+pub fn best_nearby_or_on_grid(f: impl Fn(f64) -> f64, theta: f64, n: usize) -> f64 {
+    let grid = (0..n).map(|i| std::f64::consts::TAU * i as f64 / n as f64);
+    let near = [1e-1, 1e-2, 1e-3, 1e-4, -1e-4, -1e-3, -1e-2, -1e-1].map(|d| theta + d);
+    grid.chain(near).map(f).fold(f64::INFINITY, f64::min)
+}
