@@ -297,8 +297,8 @@ fn solve3(a: &M3, b: V3) -> Option<V3> {
     // Columns of the inverse are the cross products of the rows, over the determinant.
     let c1 = cross(a[2], a[0]);
     let c2 = cross(a[0], a[1]);
-    let x = add(add(scale(c0, b[0]), scale(c1, b[1])), scale(c2, b[2]));
-    Some(scale(x, 1.0 / det))
+    let x = add(add(scale(b[0], c0), scale(b[1], c1)), scale(b[2], c2));
+    Some(scale(1.0 / det, x))
 }
 
 /// [`Family::of`], with the kinematics of the solving direction (the chain's own, or

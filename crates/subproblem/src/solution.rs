@@ -28,7 +28,7 @@ pub struct JointSolution {
 /// let r = subproblem::NoSolution::PoseNotFinite;
 /// assert_eq!(r.to_string(), "the pose has a NaN or infinite component");
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum NoSolution {
     /// The pose has a NaN or infinite component.
     #[error("the pose has a NaN or infinite component")]

@@ -1,48 +1,14 @@
-//! Small 3-vector and 3×3-matrix arithmetic on plain arrays (the decomposition and the
-//! family solvers work on axes and points, not on poses).
+//! The 3×3-matrix arithmetic of the decomposition and the family solvers (rotations as
+//! row-major arrays), beside the subproblems' vector operations it re-exports.
 
-/// A 3-vector.
-pub(crate) type V3 = [f64; 3];
+pub(crate) use crate::sp::vector::{Vec3 as V3, add, cross, dot, norm, scale, sub};
+
 /// A 3×3 matrix, row-major.
 pub(crate) type M3 = [[f64; 3]; 3];
 
 #[inline(always)]
-pub(crate) fn add(a: V3, b: V3) -> V3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-#[inline(always)]
-pub(crate) fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline(always)]
-pub(crate) fn scale(a: V3, s: f64) -> V3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-
-#[inline(always)]
 pub(crate) fn neg(a: V3) -> V3 {
     [-a[0], -a[1], -a[2]]
-}
-
-#[inline(always)]
-pub(crate) fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-#[inline(always)]
-pub(crate) fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline(always)]
-pub(crate) fn norm(a: V3) -> f64 {
-    dot(a, a).sqrt()
 }
 
 /// `m · v`.
@@ -141,6 +107,3 @@ pub(crate) fn quaternion_matrix(q: [f64; 4]) -> M3 {
         ],
     ]
 }
-
-/// The identity matrix.
-pub(crate) const IDENTITY: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
