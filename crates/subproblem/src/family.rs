@@ -3,9 +3,9 @@
 
 use core::fmt;
 
+use crate::NotDecomposable;
 use crate::kinematics::{FAMILY_DOF, Kinematics};
 use crate::vector::{M3, V3, add, cross, dot, norm, scale, sub};
-use crate::NotDecomposable;
 
 /// How close axes must be to meet or to be parallel for the detection to call them so.
 ///

@@ -59,7 +59,11 @@ impl Kinematics {
     /// assert!(subproblem::Kinematics::from_chain(&two).is_err());
     /// ```
     pub fn from_chain(chain: &Chain) -> Result<Self, NotDecomposable> {
-        if let Some(j) = chain.joints().iter().find(|j| j.kind() == JointKind::Prismatic) {
+        if let Some(j) = chain
+            .joints()
+            .iter()
+            .find(|j| j.kind() == JointKind::Prismatic)
+        {
             return Err(NotDecomposable::Prismatic {
                 joint: j.name().to_owned(),
             });
@@ -163,7 +167,7 @@ impl Kinematics {
     /// # let arm = Chain::from_dh(DhConvention::Standard, &[DhJoint::revolute(0.1, 0.2, 0.3, 0.0); 6]).unwrap();
     /// let k = subproblem::Kinematics::from_chain(&arm).unwrap();
     /// let twice = k.reversed().reversed();
-/// assert!((0..3).all(|c| (twice.axis(2)[c] - k.axis(2)[c]).abs() < 1e-14));
+    /// assert!((0..3).all(|c| (twice.axis(2)[c] - k.axis(2)[c]).abs() < 1e-14));
     /// ```
     #[must_use]
     pub fn reversed(&self) -> Self {

@@ -27,7 +27,9 @@ fn wrap(a: f64) -> f64 {
 }
 
 fn same_branch(a: &[f64; FAMILY_DOF], b: &[f64; FAMILY_DOF]) -> bool {
-    a.iter().zip(b).all(|(x, y)| wrap(x - y).abs() < SAME_BRANCH)
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| wrap(x - y).abs() < SAME_BRANCH)
 }
 
 /// Closed-form inverse kinematics of any six-revolute chain of a [`Family`]: every branch,
@@ -209,7 +211,13 @@ impl GenericSolver {
         let mut candidates = Candidates::new();
         match self.family {
             Family::SphericalWrist { shoulder, .. } => {
-                spherical::solve(&self.kinematics, shoulder, &target, &seed_here, &mut candidates);
+                spherical::solve(
+                    &self.kinematics,
+                    shoulder,
+                    &target,
+                    &seed_here,
+                    &mut candidates,
+                );
             }
             Family::ThreeParallel { .. } => {
                 three_parallel::solve(&self.kinematics, &target, &seed_here, &mut candidates);

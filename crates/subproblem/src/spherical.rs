@@ -49,8 +49,8 @@ fn place(k: &Kinematics, shoulder: Shoulder, c: V3, seed: &[f64; FAMILY_DOF]) ->
             for &q1 in angles_or_seed(sp4(h2, sub(c, o1), neg(h1), d), seed[0]).as_slice() {
                 // y = R₂((o₃ − o₂) + R₃(c₀ − o₃)).
                 let y = sub(mul_mtv(&rotation(h1, q1), sub(c, o1)), sub(o2, o1));
-                for &q3 in angles_or_seed(sp3(sub(c0, o3), sub(o2, o3), h3, norm(y)), seed[2])
-                    .as_slice()
+                for &q3 in
+                    angles_or_seed(sp3(sub(c0, o3), sub(o2, o3), h3, norm(y)), seed[2]).as_slice()
                 {
                     let arm = add(sub(o3, o2), mul_mv(&rotation(h3, q3), sub(c0, o3)));
                     for &q2 in angles_or_seed(sp1(arm, y, h2), seed[1]).as_slice() {
@@ -61,12 +61,13 @@ fn place(k: &Kinematics, shoulder: Shoulder, c: V3, seed: &[f64; FAMILY_DOF]) ->
         }
         Shoulder::Intersecting { first: 0 } => {
             let reach = sub(c, o1);
-            for &q3 in angles_or_seed(sp3(sub(c0, o3), sub(o2, o3), h3, norm(reach)), seed[2])
-                .as_slice()
+            for &q3 in
+                angles_or_seed(sp3(sub(c0, o3), sub(o2, o3), h3, norm(reach)), seed[2]).as_slice()
             {
                 let arm = add(sub(o3, o2), mul_mv(&rotation(h3, q3), sub(c0, o3)));
                 // R(−h₁, q₁)(c − o₁) = R(h₂, q₂) arm.
-                for &[q1, q2] in pairs_or_seed(reach, arm, neg(h1), h2, [seed[0], seed[1]]).as_slice()
+                for &[q1, q2] in
+                    pairs_or_seed(reach, arm, neg(h1), h2, [seed[0], seed[1]]).as_slice()
                 {
                     out.push([q1, q2, q3]);
                 }
@@ -74,13 +75,16 @@ fn place(k: &Kinematics, shoulder: Shoulder, c: V3, seed: &[f64; FAMILY_DOF]) ->
         }
         Shoulder::Intersecting { .. } => {
             let forearm = sub(c0, o3);
-            for &q1 in
-                angles_or_seed(sp3(sub(c, o1), sub(o2, o1), neg(h1), norm(forearm)), seed[0])
-                    .as_slice()
+            for &q1 in angles_or_seed(
+                sp3(sub(c, o1), sub(o2, o1), neg(h1), norm(forearm)),
+                seed[0],
+            )
+            .as_slice()
             {
                 let y = sub(mul_mtv(&rotation(h1, q1), sub(c, o1)), sub(o2, o1));
                 // R(−h₂, q₂) y = R(h₃, q₃)(c₀ − o₃).
-                for &[q2, q3] in pairs_or_seed(y, forearm, neg(h2), h3, [seed[1], seed[2]]).as_slice()
+                for &[q2, q3] in
+                    pairs_or_seed(y, forearm, neg(h2), h3, [seed[1], seed[2]]).as_slice()
                 {
                     out.push([q1, q2, q3]);
                 }

@@ -15,10 +15,17 @@
 use crate::candidates::{Candidates, Target, angles_or_seed};
 use crate::kinematics::{FAMILY_DOF, Kinematics};
 use crate::sp::{sp1, sp3, sp4};
-use crate::vector::{add, dot, mul_mm, mul_mtm, mul_mtv, mul_mv, neg, norm, rotation, sub, transpose};
+use crate::vector::{
+    add, dot, mul_mm, mul_mtm, mul_mtv, mul_mv, neg, norm, rotation, sub, transpose,
+};
 
 /// Every branch of a three-parallel-axes arm for `target`, into `out`.
-pub(crate) fn solve(k: &Kinematics, target: &Target, seed: &[f64; FAMILY_DOF], out: &mut Candidates) {
+pub(crate) fn solve(
+    k: &Kinematics,
+    target: &Target,
+    seed: &[f64; FAMILY_DOF],
+    out: &mut Candidates,
+) {
     let [h1, h2, h3, h4, h5, h6] = k.axes;
     let [o1, o2, o3, o4, ..] = k.points;
     let x0 = k.points[4];
@@ -27,7 +34,9 @@ pub(crate) fn solve(k: &Kinematics, target: &Target, seed: &[f64; FAMILY_DOF], o
     let s4 = dot(h2, h4).signum();
     let x = target.point_before_wrist(k, x0);
     let r06 = &target.r06;
-    for &q1 in angles_or_seed(sp4(h2, sub(x, o1), neg(h1), dot(h2, sub(x0, o1))), seed[0]).as_slice() {
+    for &q1 in
+        angles_or_seed(sp4(h2, sub(x, o1), neg(h1), dot(h2, sub(x0, o1))), seed[0]).as_slice()
+    {
         let r1 = rotation(h1, q1);
         let r16 = mul_mtm(&r1, r06);
         let d5 = dot(h2, mul_mv(&r16, h6));
@@ -42,7 +51,9 @@ pub(crate) fn solve(k: &Kinematics, target: &Target, seed: &[f64; FAMILY_DOF], o
                     sub(mul_mtv(&r1, sub(x, o1)), sub(o2, o1)),
                     mul_mv(&r234, sub(x0, o4)),
                 );
-                for &q3 in angles_or_seed(sp3(sub(o4, o3), sub(o2, o3), h3, norm(z)), seed[2]).as_slice() {
+                for &q3 in
+                    angles_or_seed(sp3(sub(o4, o3), sub(o2, o3), h3, norm(z)), seed[2]).as_slice()
+                {
                     let link = add(sub(o3, o2), mul_mv(&rotation(h3, q3), sub(o4, o3)));
                     for &q2 in angles_or_seed(sp1(link, z, h2), seed[1]).as_slice() {
                         let q4 = s4 * (sum - q2 - s3 * q3);

@@ -1,0 +1,62 @@
+//! What the generic solver's tests share: the round-trip check and joint-space comparisons.
+
+use chain::Chain;
+use subproblem::{GenericSolver, RESIDUAL_TOLERANCE};
+
+/// `a − b` in `(−π, π]`.
+pub fn angle_gap(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// The largest joint gap (modulo 2π) between two configurations.
+pub fn joint_gap(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(&x, &y)| angle_gap(x, y))
+        .fold(0.0, f64::max)
+}
+
+/// Solves the pose of `q` and checks the answer: not empty; every solution in `(−π, π]`,
+/// reproducing the pose on the chain's own FK to the residual tolerance (recomputed here,
+/// not taken from the solver); no two solutions the same; `q` among them (mod 2π).
+/// Returns the number of solutions, or what failed.
+pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result<usize, String> {
+    let pose = chain.fk(q).map_err(|e| e.to_string())?;
+    let found = solver.solve(&pose);
+    if found.is_empty() {
+        return Err(format!("no solution for {q:?}: {:?}", found.reason()));
+    }
+    for (n, s) in found.iter().enumerate() {
+        let (angle, distance) = chain.fk(&s.q).map_err(|e| e.to_string())?.distance(pose);
+        if angle.max(distance) > RESIDUAL_TOLERANCE || s.residual > RESIDUAL_TOLERANCE {
+            return Err(format!(
+                "solution {n} {:?} misses by {angle:e} rad, {distance:e} (reported {:e})",
+                s.q, s.residual
+            ));
+        }
+        if s.q
+            .iter()
+            .any(|x| !(*x > -std::f64::consts::PI && *x <= std::f64::consts::PI))
+        {
+            return Err(format!("solution {n} {:?} out of (−π, π]", s.q));
+        }
+        if found.as_slice()[..n]
+            .iter()
+            .any(|t| joint_gap(&t.q, &s.q) < 1e-9)
+        {
+            return Err(format!("solution {n} {:?} is a duplicate", s.q));
+        }
+    }
+    let nearest = found
+        .iter()
+        .map(|s| joint_gap(&s.q, q))
+        .fold(f64::INFINITY, f64::min);
+    if nearest > 1e-8 {
+        return Err(format!(
+            "generating joints {q:?} not found (nearest at {nearest:e}) among {:?}",
+            found.as_slice()
+        ));
+    }
+    Ok(found.len())
+}
