@@ -29,6 +29,7 @@
 //! ```
 
 pub mod error;
+pub mod polynomial;
 pub mod solutions;
 mod sp1;
 mod sp2;

@@ -1,0 +1,228 @@
+//! The real roots of a polynomial of degree at most four, which subproblems 5 and 6 reduce to.
+//!
+//! Hand-written because nothing in the workspace's dependencies finds polynomial roots, and
+//! the usual routes are weak exactly where the subproblems need strength: the closed-form
+//! (Ferrari) solution cancels catastrophically for some coefficient patterns, and the
+//! eigenvalues of the companion matrix turn a double root into a complex pair whose imaginary
+//! parts are of the order of √ε, so a tangent solution is lost or needs an arbitrary
+//! threshold. Here the real line is cut at the real roots of the derivative (found the same
+//! way, down to a linear polynomial): the polynomial is monotone between them, so each sign
+//! change brackets exactly one root, which a safeguarded Newton iteration converges to at full
+//! precision. A critical point where the polynomial vanishes to rounding is a double (or
+//! higher) root and is reported once. No allocation, no complex arithmetic.
+
+use super::error::SubproblemError;
+use super::solutions::Solutions;
+
+/// The real roots of a polynomial, in increasing order, each multiple root once.
+pub type Roots = Solutions<f64, 4>;
+
+/// How many times the rounding error bound of evaluating `p(x)` its value at a critical point
+/// may be and still count as zero (a double root): the coefficients come from a few dozen
+/// operations of their own.
+const ZERO_AT_CRITICAL_POINT: f64 = 64.0 * f64::EPSILON;
+
+/// The real roots of `c[0] + c[1] x + c[2] x² + c[3] x³ + c[4] x⁴` (leading coefficients may
+/// be zero: the degree is that of the last nonzero one), increasing, each multiple root once.
+///
+/// # Errors
+/// [`SubproblemError::NotFinite`] for a NaN or infinite coefficient,
+/// [`SubproblemError::Degenerate`] when every coefficient is zero (every `x` is a root).
+///
+/// ```
+/// use subproblem::sp::polynomial::real_roots;
+/// // (x − 1)² (x + 2) (x − 3) = x⁴ − 3x³ − 3x² + 11x − 6: the double root comes out once.
+/// let roots = real_roots([-6.0, 11.0, -3.0, -3.0, 1.0]).unwrap();
+/// assert_eq!(roots.len(), 3);
+/// for (r, expected) in roots.iter().zip([-2.0, 1.0, 3.0]) {
+///     assert!((r - expected).abs() < 1e-12);
+/// }
+/// ```
+pub fn real_roots(c: [f64; 5]) -> Result<Roots, SubproblemError> {
+    if !c.iter().all(|x| x.is_finite()) {
+        return Err(SubproblemError::NotFinite {
+            input: "polynomial coefficient",
+        });
+    }
+    let Some(degree) = c.iter().rposition(|&x| x != 0.0) else {
+        return Err(SubproblemError::Degenerate {
+            why: "the polynomial is identically zero",
+        });
+    };
+    let mut roots = Roots::new();
+    roots_of_degree(&c, degree, &mut roots);
+    Ok(roots)
+}
+
+/// The value of `c` (degree `n`) at `x`, and the sum of its terms' magnitudes there (the
+/// scale of its rounding error).
+fn evaluate(c: &[f64; 5], n: usize, x: f64) -> (f64, f64) {
+    let (mut value, mut size) = (c[n], c[n].abs());
+    for i in (0..n).rev() {
+        value = value * x + c[i];
+        size = size * x.abs() + c[i].abs();
+    }
+    (value, size)
+}
+
+/// The value of `c` (degree `n`) and of its derivative at `x`.
+fn evaluate_with_slope(c: &[f64; 5], n: usize, x: f64) -> (f64, f64) {
+    let (mut value, mut slope) = (c[n], 0.0);
+    for i in (0..n).rev() {
+        slope = slope * x + value;
+        value = value * x + c[i];
+    }
+    (value, slope)
+}
+
+/// Appends the real roots of `c` (degree `n ≥ 0`, `c[n] ≠ 0`), increasing, to `roots`.
+fn roots_of_degree(c: &[f64; 5], n: usize, roots: &mut Roots) {
+    match n {
+        0 => {}
+        1 => {
+            roots.push(-c[0] / c[1]);
+        }
+        _ => {
+            let mut derivative = [0.0; 5];
+            for i in 0..n {
+                derivative[i] = (i + 1) as f64 * c[i + 1];
+            }
+            let mut critical = Roots::new();
+            roots_of_degree(&derivative, n - 1, &mut critical);
+            // Every real root lies strictly inside (−bound, bound) (Cauchy's bound).
+            let bound = 1.0 + (0..n).map(|i| (c[i] / c[n]).abs()).fold(0.0, f64::max);
+            let mut left = -bound;
+            let mut left_value = evaluate(c, n, left).0;
+            for &x in critical.iter().chain(std::iter::once(&bound)) {
+                let (mut value, size) = evaluate(c, n, x);
+                let at_critical_point = x != bound;
+                if at_critical_point && value.abs() <= ZERO_AT_CRITICAL_POINT * size {
+                    roots.push(x);
+                    value = 0.0;
+                } else if left_value * value < 0.0 {
+                    roots.push(bracketed_root(c, n, left, left_value, x));
+                }
+                left = x;
+                left_value = value;
+            }
+        }
+    }
+}
+
+/// The one root of `c` (degree `n`) in `(lo, hi)`, where `c` is monotone and `c(lo)`
+/// (`lo_value`) and `c(hi)` differ in sign: Newton steps, replaced by bisection whenever one
+/// would leave the bracket, until the bracket cannot shrink.
+fn bracketed_root(c: &[f64; 5], n: usize, mut lo: f64, lo_value: f64, mut hi: f64) -> f64 {
+    let lo_negative = lo_value < 0.0;
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..200 {
+        let (value, slope) = evaluate_with_slope(c, n, x);
+        if value == 0.0 {
+            return x;
+        }
+        if (value < 0.0) == lo_negative {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - value / slope;
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if next == x || next <= lo || next >= hi {
+            return x;
+        }
+        x = next;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sp::test_support::Instances;
+
+    /// The coefficients of `Π (x − r)` over `roots` times `lead`.
+    fn from_roots(lead: f64, roots: &[f64]) -> [f64; 5] {
+        let mut c = [0.0; 5];
+        c[0] = lead;
+        for (k, &r) in roots.iter().enumerate() {
+            for i in (0..=k + 1).rev() {
+                let shifted = if i > 0 { c[i - 1] } else { 0.0 };
+                c[i] = shifted - r * c[i];
+            }
+        }
+        c
+    }
+
+    #[test]
+    fn four_random_real_roots_are_found_to_full_precision() {
+        let mut instances = Instances::new(7);
+        for _ in 0..20_000 {
+            let [a, b, _] = instances.point();
+            let [c, d, lead] = instances.point();
+            let mut expected = [a, b, c, d];
+            expected.sort_by(f64::total_cmp);
+            if expected.windows(2).any(|w| w[1] - w[0] < 1e-3) || lead.abs() < 1e-2 {
+                continue;
+            }
+            let roots = real_roots(from_roots(lead, &expected)).unwrap();
+            assert_eq!(roots.len(), 4, "{expected:?}");
+            for (r, e) in roots.iter().zip(expected) {
+                assert!((r - e).abs() < 1e-9, "{r} vs {e}");
+            }
+        }
+    }
+
+    #[test]
+    fn complex_pairs_are_not_real_roots() {
+        // (x² + 1)(x − 2)(x + 0.5)
+        let c = [-1.0, -1.5, 0.0, -1.5, 1.0];
+        let roots = real_roots(c).unwrap();
+        assert_eq!(roots.as_slice().len(), 2);
+        assert!((roots.as_slice()[0] + 0.5).abs() < 1e-14);
+        assert!((roots.as_slice()[1] - 2.0).abs() < 1e-14);
+        assert!(real_roots([1.0, 0.0, 2.0, 0.0, 1.0]).unwrap().is_empty()); // (x² + 1)²
+    }
+
+    #[test]
+    fn double_and_quadruple_roots_are_reported_once() {
+        let mut instances = Instances::new(8);
+        for _ in 0..5_000 {
+            let [a, b, lead] = instances.point();
+            if (a - b).abs() < 1e-2 || lead.abs() < 1e-2 {
+                continue;
+            }
+            let roots = real_roots(from_roots(lead, &[a, a, b, b])).unwrap();
+            assert_eq!(roots.len(), 2, "{a} {b}");
+            let (lo, hi) = (a.min(b), a.max(b));
+            // A double root is determined only to √ε by its coefficients' rounding.
+            assert!((roots.as_slice()[0] - lo).abs() < 1e-7);
+            assert!((roots.as_slice()[1] - hi).abs() < 1e-7);
+        }
+        let quadruple = real_roots(from_roots(2.0, &[0.5; 4])).unwrap();
+        assert_eq!(quadruple.len(), 1);
+        assert!((quadruple.as_slice()[0] - 0.5).abs() < 1e-3);
+    }
+
+    #[test]
+    fn lower_degrees_and_bad_input() {
+        assert_eq!(
+            real_roots([-2.0, 1.0, 0.0, 0.0, 0.0]).unwrap().as_slice(),
+            &[2.0]
+        );
+        let quadratic = real_roots([-1.0, 0.0, 1.0, 0.0, 0.0]).unwrap();
+        assert_eq!(quadratic.as_slice(), &[-1.0, 1.0]);
+        assert!(real_roots([3.0, 0.0, 0.0, 0.0, 0.0]).unwrap().is_empty());
+        assert!(matches!(
+            real_roots([0.0; 5]),
+            Err(SubproblemError::Degenerate { .. })
+        ));
+        assert!(matches!(
+            real_roots([0.0, f64::NAN, 0.0, 0.0, 1.0]),
+            Err(SubproblemError::NotFinite { .. })
+        ));
+    }
+}
