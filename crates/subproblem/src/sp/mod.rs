@@ -13,6 +13,7 @@
 //! | [`sp2`] | `R(k1, θ1) p1 = R(k2, θ2) p2` | ≤ 2 |
 //! | [`sp3`] | `‖R(k, θ) p1 − p2‖ = d` | ≤ 2 |
 //! | [`sp4`] | `hᵀ R(k, θ) p = d` | ≤ 2 |
+//! | [`sp5`] | `p0 + R(k1, θ1) p1 = R(k2, θ2) (p2 + R(k3, θ3) p3)` | ≤ 4 |
 //!
 //! Each returns [`Solutions`]: a fixed-capacity list whose [`Fit`] says whether they are
 //! exact or the least-squares answer of an equation without solution. Degenerate instances
@@ -28,6 +29,7 @@
 //! assert!(!far.is_exact()); // no point of the unit circle is 5 away from (0, 1, 0)
 //! ```
 
+mod ellipse_intersection;
 pub mod error;
 pub mod polynomial;
 pub mod solutions;
@@ -35,6 +37,7 @@ mod sp1;
 mod sp2;
 mod sp3;
 mod sp4;
+mod sp5;
 mod trig_equation;
 pub mod vector;
 
@@ -44,5 +47,6 @@ pub use sp1::sp1;
 pub use sp2::sp2;
 pub use sp3::sp3;
 pub use sp4::sp4;
+pub use sp5::sp5;
 #[cfg(test)]
 mod test_support;

@@ -60,3 +60,11 @@ pub fn best_nearby_or_on_grid(f: impl Fn(f64) -> f64, theta: f64, n: usize) -> f
     let near = [1e-1, 1e-2, 1e-3, 1e-4, -1e-4, -1e-3, -1e-2, -1e-1].map(|d| theta + d);
     grid.chain(near).map(f).fold(f64::INFINITY, f64::min)
 }
+
+impl Instances {
+    /// An angle in (−π, π).
+    pub fn angle(&mut self) -> f64 {
+        self.0
+            .random_range(-std::f64::consts::PI..std::f64::consts::PI)
+    }
+}
