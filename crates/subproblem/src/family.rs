@@ -57,6 +57,9 @@ pub enum Shoulder {
         /// The first of the two axes (0-based).
         first: usize,
     },
+    /// None of the first three axes meet or are parallel (subproblem 5 places the wrist
+    /// centre).
+    General,
 }
 
 /// A closed-form family of six-revolute arms, with the direction in which it is solved.
@@ -72,9 +75,9 @@ pub enum Shoulder {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Family {
-    /// Axes 4, 5, 6 meet at one point (the wrist centre), and two of the first three are
-    /// parallel or meet: position by subproblems 4/3/1 or 3/2, orientation by 2 and 1.
-    /// Up to 8 branches.
+    /// Axes 4, 5, 6 meet at one point (the wrist centre): position by subproblems 4/3/1
+    /// (two parallel axes), 3/2 (two meeting axes) or 5 (general first axes), orientation
+    /// by 2 and 1. Up to 8 branches.
     SphericalWrist {
         /// Solved on the reversed chain: a spherical shoulder.
         reversed: bool,
@@ -167,6 +170,10 @@ impl fmt::Display for Family {
                         let (a, b) = self.pair(first);
                         write!(f, "joints {a} ∩ {b}")
                     }
+                    Shoulder::General => {
+                        let rest = if reversed { "4–6" } else { "1–3" };
+                        write!(f, "axes {rest} general")
+                    }
                 }
             }
             Self::ThreeParallel { reversed } => {
@@ -246,6 +253,8 @@ impl Relations<'_> {
                 k.points[1] = x;
                 k.points[2] = x;
                 Shoulder::Intersecting { first: 1 }
+            } else if !self.parallel(0, 1) && !self.parallel(1, 2) {
+                Shoulder::General
             } else {
                 return None;
             };

@@ -9,14 +9,17 @@
 //! - axes 1 ∩ 2 (`o₁ = o₂`): `‖c − o₁‖` fixes `q₃` (subproblem 3), subproblem 2 gives
 //!   `(q₁, q₂)`;
 //! - axes 2 ∩ 3 (`o₂ = o₃`): `‖R₁ᵀ(c − o₁) − (o₂ − o₁)‖ = ‖c₀ − o₃‖` fixes `q₁`
-//!   (subproblem 3), subproblem 2 gives `(q₂, q₃)`.
+//!   (subproblem 3), subproblem 2 gives `(q₂, q₃)`;
+//! - general axes: `(o₁ − o₂) + R(−h₁, q₁)(c − o₁) = R₂((o₃ − o₂) + R₃(c₀ − o₃))` is
+//!   subproblem 5 in all three angles; with the centre on axis 1 (`q₁` free, the seed's)
+//!   the parallel case's subproblems 3 and 1 finish.
 //!
 //! Each gives up to four placements, each with up to two wrists: 8 branches.
 
 use crate::candidates::{Candidates, Target, angles_or_seed, pairs_or_seed, wrist};
 use crate::family::Shoulder;
 use crate::kinematics::{FAMILY_DOF, Kinematics};
-use crate::sp::{sp1, sp3, sp4};
+use crate::sp::{SubproblemError, sp1, sp3, sp4, sp5};
 use crate::vector::{M3, V3, add, dot, mul_mm, mul_mtm, mul_mtv, mul_mv, neg, norm, rotation, sub};
 
 /// Up to four `(q₁, q₂, q₃)` that put the wrist centre at `c`.
@@ -34,6 +37,28 @@ impl Placements {
     }
 }
 
+/// With `q₁` known: `q₃` from the distance of the centre from axis 2's point (subproblem 3),
+/// then `q₂` (subproblem 1).
+fn elbow_after_shoulder(
+    k: &Kinematics,
+    c: V3,
+    q1: f64,
+    seed: &[f64; FAMILY_DOF],
+    out: &mut Placements,
+) {
+    let [h1, h2, h3] = [k.axes[0], k.axes[1], k.axes[2]];
+    let [o1, o2, o3] = [k.points[0], k.points[1], k.points[2]];
+    let c0 = k.points[3];
+    // y = R₂((o₃ − o₂) + R₃(c₀ − o₃)).
+    let y = sub(mul_mtv(&rotation(h1, q1), sub(c, o1)), sub(o2, o1));
+    for &q3 in angles_or_seed(sp3(sub(c0, o3), sub(o2, o3), h3, norm(y)), seed[2]).as_slice() {
+        let arm = add(sub(o3, o2), mul_mv(&rotation(h3, q3), sub(c0, o3)));
+        for &q2 in angles_or_seed(sp1(arm, y, h2), seed[1]).as_slice() {
+            out.push([q1, q2, q3]);
+        }
+    }
+}
+
 /// The placements of the wrist centre `c` (axes 1–3 of `k`, shoulder as detected).
 fn place(k: &Kinematics, shoulder: Shoulder, c: V3, seed: &[f64; FAMILY_DOF]) -> Placements {
     let [h1, h2, h3] = [k.axes[0], k.axes[1], k.axes[2]];
@@ -47,16 +72,25 @@ fn place(k: &Kinematics, shoulder: Shoulder, c: V3, seed: &[f64; FAMILY_DOF]) ->
         Shoulder::Parallel { .. } => {
             let d = dot(h2, sub(c0, o1));
             for &q1 in angles_or_seed(sp4(h2, sub(c, o1), neg(h1), d), seed[0]).as_slice() {
-                // y = R₂((o₃ − o₂) + R₃(c₀ − o₃)).
-                let y = sub(mul_mtv(&rotation(h1, q1), sub(c, o1)), sub(o2, o1));
-                for &q3 in
-                    angles_or_seed(sp3(sub(c0, o3), sub(o2, o3), h3, norm(y)), seed[2]).as_slice()
-                {
-                    let arm = add(sub(o3, o2), mul_mv(&rotation(h3, q3), sub(c0, o3)));
-                    for &q2 in angles_or_seed(sp1(arm, y, h2), seed[1]).as_slice() {
-                        out.push([q1, q2, q3]);
-                    }
+                elbow_after_shoulder(k, c, q1, seed, &mut out);
+            }
+        }
+        Shoulder::General => {
+            match sp5(
+                sub(o1, o2),
+                sub(c, o1),
+                sub(o3, o2),
+                sub(c0, o3),
+                neg(h1),
+                h2,
+                h3,
+            ) {
+                Ok(s) => s.iter().for_each(|&q| out.push(q)),
+                Err(SubproblemError::PointOnAxis { point: "p1", .. }) => {
+                    elbow_after_shoulder(k, c, seed[0], seed, &mut out);
                 }
+                // A continuum through axis 2 or a loop that cannot close: no placement.
+                Err(_) => {}
             }
         }
         Shoulder::Intersecting { first: 0 } => {

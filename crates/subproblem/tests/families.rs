@@ -22,6 +22,8 @@ enum Layout {
     WristIntersecting12,
     /// Axes 4–6 meet, axes 2 ∩ 3 (`a₂ = 0`).
     WristIntersecting23,
+    /// Axes 4–6 meet, axes 1–3 general.
+    WristGeneral,
     /// Axes 2 ∥ 3 ∥ 4 (`α₂, α₃ ∈ {0, π}`), axes 5 ∩ 6 (`a₅ = 0`).
     ThreeParallel,
     /// Axes 1–3 meet (`a₁ = a₂ = d₂ = 0`), axes 4 ∥ 5 (`α₄ ∈ {0, π}`).
@@ -30,6 +32,8 @@ enum Layout {
     ShoulderIntersecting56,
     /// Axes 1–3 meet, axes 4 ∩ 5 (`a₄ = 0`).
     ShoulderIntersecting45,
+    /// Axes 1–3 meet, axes 4–6 general.
+    ShoulderGeneral,
     /// Axes 3 ∥ 4 ∥ 5 (`α₃, α₄ ∈ {0, π}`), axes 1 ∩ 2 (`a₁ = 0`).
     ThreeParallelReversed,
 }
@@ -41,10 +45,12 @@ impl Layout {
             Self::WristParallel23 => wrist(false, Shoulder::Parallel { first: 1 }),
             Self::WristIntersecting12 => wrist(false, Shoulder::Intersecting { first: 0 }),
             Self::WristIntersecting23 => wrist(false, Shoulder::Intersecting { first: 1 }),
+            Self::WristGeneral => wrist(false, Shoulder::General),
             Self::ThreeParallel => Family::ThreeParallel { reversed: false },
             Self::ShoulderParallel45 => wrist(true, Shoulder::Parallel { first: 1 }),
             Self::ShoulderIntersecting56 => wrist(true, Shoulder::Intersecting { first: 0 }),
             Self::ShoulderIntersecting45 => wrist(true, Shoulder::Intersecting { first: 1 }),
+            Self::ShoulderGeneral => wrist(true, Shoulder::General),
             Self::ThreeParallelReversed => Family::ThreeParallel { reversed: true },
         }
     }
@@ -75,6 +81,8 @@ impl Layout {
                 wrist(rows);
                 rows[1].a = 0.0;
             }
+            Self::WristGeneral => wrist(rows),
+            Self::ShoulderGeneral => shoulder(rows),
             Self::ThreeParallel => {
                 rows[1].alpha = parallel(flip[0]);
                 rows[2].alpha = parallel(flip[1]);
@@ -101,14 +109,16 @@ impl Layout {
     }
 }
 
-const LAYOUTS: [Layout; 8] = [
+const LAYOUTS: [Layout; 10] = [
     Layout::WristParallel23,
     Layout::WristIntersecting12,
     Layout::WristIntersecting23,
+    Layout::WristGeneral,
     Layout::ThreeParallel,
     Layout::ShoulderParallel45,
     Layout::ShoulderIntersecting56,
     Layout::ShoulderIntersecting45,
+    Layout::ShoulderGeneral,
     Layout::ThreeParallelReversed,
 ];
 
@@ -187,6 +197,16 @@ proptest! {
     }
 
     #[test]
+    fn spherical_wrist_general_first_axes(chain in arm(Layout::WristGeneral), q in joints()) {
+        check_layout(Layout::WristGeneral, &chain, &q)?;
+    }
+
+    #[test]
+    fn spherical_shoulder_general_last_axes(chain in arm(Layout::ShoulderGeneral), q in joints()) {
+        check_layout(Layout::ShoulderGeneral, &chain, &q)?;
+    }
+
+    #[test]
     fn three_parallel_axes(chain in arm(Layout::ThreeParallel), q in joints()) {
         check_layout(Layout::ThreeParallel, &chain, &q)?;
     }
@@ -221,10 +241,12 @@ fn every_layout_is_named_in_the_chains_own_joint_numbers() {
             "spherical wrist (axes 4–6 meet at a point), joints 2 ∥ 3",
             "spherical wrist (axes 4–6 meet at a point), joints 1 ∩ 2",
             "spherical wrist (axes 4–6 meet at a point), joints 2 ∩ 3",
+            "spherical wrist (axes 4–6 meet at a point), axes 1–3 general",
             "axes 2 ∥ 3 ∥ 4, axes 5 ∩ 6",
             "spherical shoulder (axes 1–3 meet at a point), joints 4 ∥ 5",
             "spherical shoulder (axes 1–3 meet at a point), joints 5 ∩ 6",
             "spherical shoulder (axes 1–3 meet at a point), joints 4 ∩ 5",
+            "spherical shoulder (axes 1–3 meet at a point), axes 4–6 general",
             "axes 3 ∥ 4 ∥ 5, axes 1 ∩ 2",
         ]
     );

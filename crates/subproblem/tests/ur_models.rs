@@ -48,11 +48,18 @@ fn generic_and_ur_closed_forms_agree_on_all_nine_models() {
                     .iter()
                     .map(|m| common::joint_gap(&m.q, &s.joints))
                     .fold(f64::INFINITY, f64::min);
-                assert!(nearest < 1e-9, "{name} at {q:?}: {:?} missing ({nearest:e})", s.joints);
+                assert!(
+                    nearest < 1e-9,
+                    "{name} at {q:?}: {:?} missing ({nearest:e})",
+                    s.joints
+                );
             }
             total += mine.len();
         }
         // Most random poses of a UR have all eight branches.
-        assert!(total > 500 * 6, "{name}: only {total} branches over 500 poses");
+        assert!(
+            total > 500 * 6,
+            "{name}: only {total} branches over 500 poses"
+        );
     }
 }
