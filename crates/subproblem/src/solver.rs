@@ -16,8 +16,11 @@ use crate::{NotDecomposable, spherical, three_parallel};
 /// is within a few 1e-16).
 const UNIT_TOLERANCE: f64 = 1e-9;
 
-/// Two branches closer than this in every joint (radians, modulo 2π) are one.
-const SAME_BRANCH: f64 = 1e-9;
+/// Two branches closer than this in every joint (radians, modulo 2π) are one. At a double
+/// root (a stretched elbow) rounding of the pose, 1e-16, splits the root into two about
+/// √1e-16 = 1e-8 apart, both reproducing the pose to rounding; distinct branches are
+/// farther apart than this everywhere except next to such a merge.
+const SAME_BRANCH: f64 = 1e-6;
 
 /// `a` in `(−π, π]`.
 fn wrap(a: f64) -> f64 {

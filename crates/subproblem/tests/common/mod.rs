@@ -43,7 +43,7 @@ pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result
         }
         if found.as_slice()[..n]
             .iter()
-            .any(|t| joint_gap(&t.q, &s.q) < 1e-9)
+            .any(|t| joint_gap(&t.q, &s.q) < 1e-6)
         {
             return Err(format!("solution {n} {:?} is a duplicate", s.q));
         }
