@@ -77,7 +77,7 @@ impl Kinematics {
         // origins up to it.
         let mut frame = UnitDualQuaternion::IDENTITY;
         for ((joint, axis), point) in chain.joints().iter().zip(&mut axes).zip(&mut points) {
-            frame = frame * joint.origin();
+            frame *= joint.origin();
             *axis = frame.transform_vector(joint.axis());
             *point = frame.translation();
         }

@@ -77,10 +77,12 @@ fn damped_step(jacobian: &[[f64; 6]; FAMILY_DOF], error: &[f64; 6]) -> [f64; FAM
         if p == 0.0 {
             continue;
         }
-        for r in col + 1..FAMILY_DOF {
-            let f = a[r][col] / p;
-            for c in col..=FAMILY_DOF {
-                a[r][c] -= f * a[col][c];
+        let (top, below) = a.split_at_mut(col + 1);
+        let pivot_row = &top[col];
+        for row in below {
+            let f = row[col] / p;
+            for (x, &y) in row[col..].iter_mut().zip(&pivot_row[col..]) {
+                *x -= f * y;
             }
         }
     }

@@ -232,7 +232,7 @@ impl GenericSolver {
                 q.reverse();
             }
             let residual = polish(&self.chain, pose, &mut q);
-            if !(residual <= RESIDUAL_TOLERANCE) {
+            if residual.is_nan() || residual > RESIDUAL_TOLERANCE {
                 continue;
             }
             let q = q.map(wrap);

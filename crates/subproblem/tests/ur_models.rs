@@ -34,6 +34,7 @@ fn generic_and_ur_closed_forms_agree_on_all_nine_models() {
         for _ in 0..500 {
             let q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.1..3.1));
             let pose = chain.fk(&q).unwrap();
+            common::round_trip(&chain, &generic, &q).unwrap();
             let mine = generic.solve(&pose);
             let theirs = ur.solve(&pose);
             assert_eq!(

@@ -1,5 +1,8 @@
 //! What the generic solver's tests share: the round-trip check and joint-space comparisons.
 
+// Each test binary compiles this module and uses part of it.
+#![allow(dead_code)]
+
 use chain::Chain;
 use subproblem::{GenericSolver, RESIDUAL_TOLERANCE};
 
