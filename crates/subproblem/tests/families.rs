@@ -277,7 +277,7 @@ proptest! {
             let report = ik.solve(&chain, &pose, &start, &mut numeric).unwrap();
             if report.converged {
                 converged += 1;
-                let nearest = found.iter().map(|s| common::joint_gap(&s.q, &numeric)).fold(f64::INFINITY, f64::min);
+                let nearest = common::nearest_gap(found.iter().map(|s| &s.q), &numeric);
                 // Which branch, not how precisely: the numeric 1e-10 on the pose leaves up to
                 // 1e-10 / σ_min in the joints (1e-6 near a stretched elbow); precision is the
                 // round trip's 1e-12 above.

@@ -9,19 +9,9 @@ use chain::{Chain, DhConvention, DhJoint};
 use dq_core::UnitDualQuaternion;
 use subproblem::{GenericSolver, JointSolutions, Kinematics, RESIDUAL_TOLERANCE};
 
+/// The UR5 of `robots/` (its URDF, base to tool flange).
 fn ur5() -> Chain {
-    Chain::from_dh(
-        DhConvention::Standard,
-        &[
-            DhJoint::revolute(0.089159, 0.0, FRAC_PI_2, 0.0),
-            DhJoint::revolute(0.0, -0.425, 0.0, 0.0),
-            DhJoint::revolute(0.0, -0.39225, 0.0, 0.0),
-            DhJoint::revolute(0.10915, 0.0, FRAC_PI_2, 0.0),
-            DhJoint::revolute(0.09465, 0.0, -FRAC_PI_2, 0.0),
-            DhJoint::revolute(0.0823, 0.0, 0.0, 0.0),
-        ],
-    )
-    .unwrap()
+    common::ur_model("ur5")
 }
 
 /// A Puma-like arm without offsets: axes 1 ∩ 2, 2 ∥ 3, spherical wrist; its wrist centre
@@ -71,17 +61,11 @@ fn stretched_elbow_is_one_branch() {
         ur.as_slice()
     );
     for s in &ur {
-        let nearest = out
-            .iter()
-            .map(|m| common::joint_gap(&m.q, &s.joints))
-            .fold(f64::INFINITY, f64::min);
+        let nearest = common::nearest_gap(out.iter().map(|m| &m.q), &s.joints);
         assert!(nearest < 1e-7, "{:?} missing ({nearest:e})", s.joints);
     }
     // The pose is quadratic in the elbow here, so its rounding (1e-16) leaves √1e-16 in q₃.
-    let nearest = out
-        .iter()
-        .map(|s| common::joint_gap(&s.q, &q))
-        .fold(f64::INFINITY, f64::min);
+    let nearest = common::nearest_gap(out.iter().map(|s| &s.q), &q);
     assert!(nearest < 1e-7, "{nearest:e}");
 }
 

@@ -4,7 +4,6 @@
 
 mod common;
 
-use chain::Chain;
 use rand::{RngExt, SeedableRng};
 use subproblem::{Family, GenericSolver};
 use ur_analytic::UrSolver;
@@ -13,16 +12,11 @@ const MODELS: [&str; 9] = [
     "ur3", "ur3e", "ur5", "ur5e", "ur10", "ur10e", "ur16e", "ur20", "ur30",
 ];
 
-fn model(name: &str) -> Chain {
-    let path = format!("{}/../../robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
-    Chain::from_urdf_file(&path, None, None).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
 #[test]
 fn generic_and_ur_closed_forms_agree_on_all_nine_models() {
     let mut rng = rand_pcg::Pcg64::seed_from_u64(13);
     for name in MODELS {
-        let chain = model(name);
+        let chain = common::ur_model(name);
         let generic = GenericSolver::from_chain(&chain).unwrap();
         assert!(
             matches!(generic.family(), Family::ThreeParallel { .. }),
@@ -45,10 +39,7 @@ fn generic_and_ur_closed_forms_agree_on_all_nine_models() {
                 theirs.as_slice()
             );
             for s in &theirs {
-                let nearest = mine
-                    .iter()
-                    .map(|m| common::joint_gap(&m.q, &s.joints))
-                    .fold(f64::INFINITY, f64::min);
+                let nearest = common::nearest_gap(mine.iter().map(|m| &m.q), &s.joints);
                 assert!(
                     nearest < 1e-9,
                     "{name} at {q:?}: {:?} missing ({nearest:e})",

@@ -20,6 +20,23 @@ pub fn joint_gap(a: &[f64; 6], b: &[f64; 6]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The smallest [`joint_gap`] between `q` and any of `configurations`.
+pub fn nearest_gap<'a>(
+    configurations: impl IntoIterator<Item = &'a [f64; 6]>,
+    q: &[f64; 6],
+) -> f64 {
+    configurations
+        .into_iter()
+        .map(|c| joint_gap(c, q))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// A UR model from the URDFs in `robots/` (`"ur5"`, `"ur10e"`, …), base to tip.
+pub fn ur_model(name: &str) -> Chain {
+    let path = format!("{}/../../robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    Chain::from_urdf_file(&path, None, None).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
 /// Solves the pose of `q` and checks the answer: not empty; every solution in `(−π, π]`,
 /// reproducing the pose on the chain's own FK to the residual tolerance (recomputed here,
 /// not taken from the solver); no two solutions the same; `q` among them (mod 2π).
@@ -51,10 +68,7 @@ pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result
             return Err(format!("solution {n} {:?} is a duplicate", s.q));
         }
     }
-    let nearest = found
-        .iter()
-        .map(|s| joint_gap(&s.q, q))
-        .fold(f64::INFINITY, f64::min);
+    let nearest = nearest_gap(found.iter().map(|s| &s.q), q);
     if nearest > 1e-8 {
         return Err(format!(
             "generating joints {q:?} not found (nearest at {nearest:e}) among {:?}",
