@@ -29,6 +29,20 @@ fn wrap(a: f64) -> f64 {
     if w <= -PI { w + TAU } else { w }
 }
 
+/// The norm of a pose's rotation quaternion, if every component is finite and the norm is
+/// 1 (dq-core checks this when it builds a pose with debug assertions on; release builds
+/// can carry bad values this far).
+fn checked_norm(real: [f64; 4], dual: [f64; 4]) -> Result<f64, NoSolution> {
+    if !real.iter().chain(&dual).all(|x| x.is_finite()) {
+        return Err(NoSolution::PoseNotFinite);
+    }
+    let norm = real.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if (norm - 1.0).abs() > UNIT_TOLERANCE {
+        return Err(NoSolution::PoseNotUnit { norm });
+    }
+    Ok(norm)
+}
+
 fn same_branch(a: &[f64; FAMILY_DOF], b: &[f64; FAMILY_DOF]) -> bool {
     a.iter()
         .zip(b)
@@ -191,16 +205,14 @@ impl GenericSolver {
         out: &mut JointSolutions,
     ) {
         out.clear();
-        let (real, dual) = (pose.real().to_array(), pose.dual().to_array());
-        if !real.iter().chain(&dual).all(|x| x.is_finite()) {
-            out.set_reason(NoSolution::PoseNotFinite);
-            return;
-        }
-        let norm = real.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if (norm - 1.0).abs() > UNIT_TOLERANCE {
-            out.set_reason(NoSolution::PoseNotUnit { norm });
-            return;
-        }
+        let real = pose.real().to_array();
+        let norm = match checked_norm(real, pose.dual().to_array()) {
+            Ok(norm) => norm,
+            Err(reason) => {
+                out.set_reason(reason);
+                return;
+            }
+        };
         let reversed = self.family.is_reversed();
         let mut r = quaternion_matrix(real.map(|x| x / norm));
         let mut p = pose.translation();
@@ -246,5 +258,34 @@ impl GenericSolver {
                 tolerance: RESIDUAL_TOLERANCE,
             });
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_and_non_unit_poses_are_named() {
+        let nan = [f64::NAN, 0.0, 0.0, 0.0];
+        assert_eq!(checked_norm(nan, [0.0; 4]), Err(NoSolution::PoseNotFinite));
+        assert_eq!(
+            checked_norm([1.0, 0.0, 0.0, 0.0], [0.0, f64::INFINITY, 0.0, 0.0]),
+            Err(NoSolution::PoseNotFinite)
+        );
+        assert_eq!(
+            checked_norm([2.0, 0.0, 0.0, 0.0], [0.0; 4]),
+            Err(NoSolution::PoseNotUnit { norm: 2.0 })
+        );
+        assert_eq!(checked_norm([0.6, 0.8, 0.0, 0.0], [0.0; 4]), Ok(1.0));
+    }
+
+    #[test]
+    fn wrap_lands_in_the_half_open_interval() {
+        use core::f64::consts::PI;
+        assert_eq!(wrap(-PI), PI);
+        assert_eq!(wrap(PI), PI);
+        assert!((wrap(3.0 * PI + 0.5) - (-PI + 0.5)).abs() < 1e-15);
+        assert!((wrap(-0.25) + 0.25).abs() < 1e-18);
     }
 }
