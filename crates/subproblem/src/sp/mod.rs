@@ -14,6 +14,7 @@
 //! | [`sp3`] | `‖R(k, θ) p1 − p2‖ = d` | ≤ 2 |
 //! | [`sp4`] | `hᵀ R(k, θ) p = d` | ≤ 2 |
 //! | [`sp5`] | `p0 + R(k1, θ1) p1 = R(k2, θ2) (p2 + R(k3, θ3) p3)` | ≤ 4 |
+//! | [`sp6`] | `h1ᵀR(k1, θ1)p1 + h2ᵀR(k2, θ2)p2 = d1`, `h3ᵀR(k3, θ1)p3 + h4ᵀR(k4, θ2)p4 = d2` | ≤ 4 |
 //!
 //! Each returns [`Solutions`]: a fixed-capacity list whose [`Fit`] says whether they are
 //! exact or the least-squares answer of an equation without solution. Degenerate instances
@@ -38,6 +39,7 @@ mod sp2;
 mod sp3;
 mod sp4;
 mod sp5;
+mod sp6;
 mod trig_equation;
 pub mod vector;
 
@@ -48,5 +50,6 @@ pub use sp2::sp2;
 pub use sp3::sp3;
 pub use sp4::sp4;
 pub use sp5::sp5;
+pub use sp6::sp6;
 #[cfg(test)]
 mod test_support;
