@@ -4,7 +4,7 @@
 //! angle), and it has at most four solutions unless it has a continuum.
 
 use super::error::{DEGENERACY_TOLERANCE, SubproblemError};
-use super::polynomial::real_roots;
+use super::polynomial::real_roots_within;
 use super::solutions::Solutions;
 use super::trig_equation::solve_cos_sin;
 
@@ -25,6 +25,11 @@ pub(crate) struct AngleEllipse {
 /// Below this `|det m| / (‖m‖²/2)` (1 for a rotation, 0 for rank one) an ellipse is treated
 /// as the segment it nearly is: inverting its map would amplify rounding by the reciprocal.
 const FLAT: f64 = 1e-9;
+
+/// The quartic's coefficients carry the error of the inversion and products that made them,
+/// so a tangent crossing can come out as a near miss of that order; such a candidate is
+/// polished and then kept only if it satisfies the caller's equations.
+const NEAR_DOUBLE_ROOT: f64 = 1e-9;
 
 /// Angles closer than this are one solution found twice.
 const SAME_ANGLE: f64 = 1e-9;
@@ -179,7 +184,7 @@ fn on_inverted(
         -4.0 * s12 + 4.0 * v2,
         s11 - 2.0 * v1 + r,
     ];
-    for &t in real_roots(quartic)?.iter() {
+    for &t in real_roots_within(quartic, NEAR_DOUBLE_ROOT)?.iter() {
         let theta_a = phi + 2.0 * t.atan();
         let ub = apply(&n, unit(theta_a));
         let theta_b = (ub[1] + g[1]).atan2(ub[0] + g[0]);
@@ -210,11 +215,11 @@ fn segments(
     let sb = (ua[0] * w[1] - ua[1] * w[0]) / d;
     let ta = solve_cos_sin(row_a[0], row_a[1], sa);
     let tb = solve_cos_sin(row_b[0], row_b[1], sb);
-    if ta.has_roots && tb.has_roots {
-        for &x in ta.angles.iter() {
-            for &y in tb.angles.iter() {
-                found.push([x, y]);
-            }
+    // A least-squares angle stays a candidate: at a tangent, rounding can put `s` just past
+    // the segment's end; the callers' check of their equations decides.
+    for &x in ta.angles.iter() {
+        for &y in tb.angles.iter() {
+            found.push([x, y]);
         }
     }
     Ok(())

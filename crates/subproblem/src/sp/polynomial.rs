@@ -17,13 +17,18 @@ use super::solutions::Solutions;
 /// The real roots of a polynomial, in increasing order, each multiple root once.
 pub type Roots = Solutions<f64, 4>;
 
-/// How many times the rounding error bound of evaluating `p(x)` its value at a critical point
-/// may be and still count as zero (a double root): the coefficients come from a few dozen
-/// operations of their own.
-const ZERO_AT_CRITICAL_POINT: f64 = 64.0 * f64::EPSILON;
+/// The relative size (against `Σ |c_i| max(1, |x|)^i`, the scale of `p(x)`'s error when its
+/// coefficients carry rounding) below which [`real_roots`] takes a local extremum for a double root: rounding of the evaluation alone, with room for the few dozen operations
+/// that made the coefficients.
+///
+/// ```
+/// assert!(subproblem::sp::polynomial::DOUBLE_ROOT_TOLERANCE < 1e-13);
+/// ```
+pub const DOUBLE_ROOT_TOLERANCE: f64 = 64.0 * f64::EPSILON;
 
 /// The real roots of `c[0] + c[1] x + c[2] x² + c[3] x³ + c[4] x⁴` (leading coefficients may
 /// be zero: the degree is that of the last nonzero one), increasing, each multiple root once.
+/// A local extremum within [`DOUBLE_ROOT_TOLERANCE`] of zero is a double root.
 ///
 /// # Errors
 /// [`SubproblemError::NotFinite`] for a NaN or infinite coefficient,
@@ -39,6 +44,29 @@ const ZERO_AT_CRITICAL_POINT: f64 = 64.0 * f64::EPSILON;
 /// }
 /// ```
 pub fn real_roots(c: [f64; 5]) -> Result<Roots, SubproblemError> {
+    real_roots_within(c, DOUBLE_ROOT_TOLERANCE)
+}
+
+/// [`real_roots`] with another tolerance for double roots: a local extremum `x` where
+/// `|p(x)|` is at most `double_root_tolerance` times `Σ |c_i| max(1, |x|)^i`, and
+/// which does not cross zero, is reported as a root (one that crosses zero is merged into a
+/// double root only within [`DOUBLE_ROOT_TOLERANCE`]). For callers whose coefficients carry more
+/// error than rounding and who check every root on their own equations: a larger tolerance
+/// keeps a tangent solution that the coefficients' error turned into a near miss.
+///
+/// # Errors
+/// As [`real_roots`].
+///
+/// ```
+/// use subproblem::sp::polynomial::real_roots_within;
+/// // x² + 1e-12 misses zero by 1e-12 at x = 0: a near-double root at a loose tolerance only.
+/// assert!(real_roots_within([1e-12, 0.0, 1.0, 0.0, 0.0], 1e-14).unwrap().is_empty());
+/// assert_eq!(real_roots_within([1e-12, 0.0, 1.0, 0.0, 0.0], 1e-9).unwrap().as_slice(), &[0.0]);
+/// ```
+pub fn real_roots_within(
+    c: [f64; 5],
+    double_root_tolerance: f64,
+) -> Result<Roots, SubproblemError> {
     if !c.iter().all(|x| x.is_finite()) {
         return Err(SubproblemError::NotFinite {
             input: "polynomial coefficient",
@@ -50,17 +78,19 @@ pub fn real_roots(c: [f64; 5]) -> Result<Roots, SubproblemError> {
         });
     };
     let mut roots = Roots::new();
-    roots_of_degree(&c, degree, &mut roots);
+    roots_of_degree(&c, degree, double_root_tolerance, &mut roots);
     Ok(roots)
 }
 
-/// The value of `c` (degree `n`) at `x`, and the sum of its terms' magnitudes there (the
-/// scale of its rounding error).
+/// The value of `c` (degree `n`) at `x`, and the scale of its error there when the
+/// coefficients are known to a relative precision: `Σ |c_i| max(1, |x|)^i` (the coefficients'
+/// size as a whole, so that a small constant term does not make a near miss look large).
 fn evaluate(c: &[f64; 5], n: usize, x: f64) -> (f64, f64) {
     let (mut value, mut size) = (c[n], c[n].abs());
+    let reach = x.abs().max(1.0);
     for i in (0..n).rev() {
         value = value * x + c[i];
-        size = size * x.abs() + c[i].abs();
+        size = size * reach + c[i].abs();
     }
     (value, size)
 }
@@ -76,7 +106,7 @@ fn evaluate_with_slope(c: &[f64; 5], n: usize, x: f64) -> (f64, f64) {
 }
 
 /// Appends the real roots of `c` (degree `n ≥ 0`, `c[n] ≠ 0`), increasing, to `roots`.
-fn roots_of_degree(c: &[f64; 5], n: usize, roots: &mut Roots) {
+fn roots_of_degree(c: &[f64; 5], n: usize, tolerance: f64, roots: &mut Roots) {
     match n {
         0 => {}
         1 => {
@@ -88,22 +118,41 @@ fn roots_of_degree(c: &[f64; 5], n: usize, roots: &mut Roots) {
                 derivative[i] = (i + 1) as f64 * c[i + 1];
             }
             let mut critical = Roots::new();
-            roots_of_degree(&derivative, n - 1, &mut critical);
-            // Every real root lies strictly inside (−bound, bound) (Cauchy's bound).
+            roots_of_degree(&derivative, n - 1, tolerance, &mut critical);
+            // Every real root lies strictly inside (−bound, bound) (Cauchy's bound); the
+            // points are the bounds and the critical points between them.
             let bound = 1.0 + (0..n).map(|i| (c[i] / c[n]).abs()).fold(0.0, f64::max);
-            let mut left = -bound;
-            let mut left_value = evaluate(c, n, left).0;
-            for &x in critical.iter().chain(std::iter::once(&bound)) {
-                let (mut value, size) = evaluate(c, n, x);
-                let at_critical_point = x != bound;
-                if at_critical_point && value.abs() <= ZERO_AT_CRITICAL_POINT * size {
-                    roots.push(x);
-                    value = 0.0;
-                } else if left_value * value < 0.0 {
-                    roots.push(bracketed_root(c, n, left, left_value, x));
+            let mut points = [0.0; 5];
+            let mut values = [0.0; 5];
+            let mut sizes = [0.0; 5];
+            let count = critical.len() + 2;
+            points[0] = -bound;
+            points[1..count - 1].copy_from_slice(critical.as_slice());
+            points[count - 1] = bound;
+            for i in 0..count {
+                (values[i], sizes[i]) = evaluate(c, n, points[i]);
+            }
+            // A critical point is a root when the polynomial vanishes there to rounding (a
+            // crossing that close is two roots the coefficients cannot tell apart), or comes
+            // within the caller's tolerance of zero without crossing.
+            let mut touches = [false; 5];
+            for i in 1..count - 1 {
+                let (v, size) = (values[i].abs(), sizes[i]);
+                let stays_on_one_side =
+                    values[i] * values[i - 1] > 0.0 && values[i] * values[i + 1] > 0.0;
+                touches[i] = v <= DOUBLE_ROOT_TOLERANCE * size
+                    || (v <= tolerance * size && stays_on_one_side);
+                if touches[i] {
+                    values[i] = 0.0;
                 }
-                left = x;
-                left_value = value;
+            }
+            for i in 0..count {
+                if touches[i] {
+                    roots.push(points[i]);
+                }
+                if i + 1 < count && values[i] * values[i + 1] < 0.0 {
+                    roots.push(bracketed_root(c, n, points[i], values[i], points[i + 1]));
+                }
             }
         }
     }

@@ -83,9 +83,12 @@ pub fn sp5(
         let x = add(p0, rotate(k1, theta1, p1));
         let y = add(p2, rotate(k3, theta3, p3));
         if negligible(perpendicular(y, k2), size) {
-            return Err(SubproblemError::Degenerate {
-                why: "a solution's point lies on k2, which leaves θ2 free",
-            });
+            if norm(sub(x, y)) <= EXACT_TOLERANCE * size {
+                return Err(SubproblemError::Degenerate {
+                    why: "a solution's point lies on k2, which leaves θ2 free",
+                });
+            }
+            continue; // y on the axis stays where it is, and x is elsewhere
         }
         let theta2 = rotation_angle(y, x, k2);
         if norm(sub(x, rotate(k2, theta2, y))) <= EXACT_TOLERANCE * size {
