@@ -52,4 +52,6 @@ pub use sp4::sp4;
 pub use sp5::sp5;
 pub use sp6::sp6;
 #[cfg(test)]
+mod awkward_input_tests;
+#[cfg(test)]
 mod test_support;

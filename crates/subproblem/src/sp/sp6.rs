@@ -151,7 +151,10 @@ mod tests {
     }
 
     fn instance(instances: &mut Instances, h: [Vec3; 4], k: [Vec3; 4], p: [Vec3; 4]) -> Instance {
-        let theta = [instances.angle(), instances.angle()];
+        instance_at(h, k, p, [instances.angle(), instances.angle()])
+    }
+
+    fn instance_at(h: [Vec3; 4], k: [Vec3; 4], p: [Vec3; 4], theta: [f64; 2]) -> Instance {
         let mut i = Instance {
             h,
             k,
@@ -208,6 +211,59 @@ mod tests {
             let s = i.solve();
             i.check(&s);
             assert_eq!(s.len(), 4);
+        }
+    }
+
+    /// Ellipses that touch: `θ2` chosen where `θ2`'s ellipse runs parallel to `θ1`'s at the
+    /// common point, so the solution is a double root of the quartic, which rounding may turn
+    /// into a near miss. It must still be found (to the √ε a double root is determined to).
+    #[test]
+    fn touching_ellipses_keep_the_tangent_solution() {
+        let mut instances = Instances::new(10);
+        let mut checked = 0;
+        while checked < 2_000 {
+            let h = [0; 4].map(|_| instances.point());
+            let k = [0; 4].map(|_| instances.unit());
+            let p = [0; 4].map(|_| instances.point());
+            let row = |i: usize| {
+                [
+                    dot(h[i], perpendicular(p[i], k[i])),
+                    dot(h[i], cross(k[i], p[i])),
+                ]
+            };
+            let (a, b) = ([row(0), row(2)], [row(1), row(3)]);
+            let det_b = b[0][0] * b[1][1] - b[0][1] * b[1][0];
+            let det_a = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+            let size = (0..4).map(|i| norm(h[i]) * norm(p[i])).fold(0.0, f64::max);
+            if det_b.abs() < 0.1 * size * size || det_a.abs() < 0.1 * size * size {
+                continue;
+            }
+            let theta1 = instances.angle();
+            let t = [-theta1.sin(), theta1.cos()];
+            let at = [
+                a[0][0] * t[0] + a[0][1] * t[1],
+                a[1][0] * t[0] + a[1][1] * t[1],
+            ];
+            // w = B⁻¹ A u'(θ1); u'(θ2) = (−sin θ2, cos θ2) ∥ w.
+            let w = [
+                (b[1][1] * at[0] - b[0][1] * at[1]) / det_b,
+                (-b[1][0] * at[0] + b[0][0] * at[1]) / det_b,
+            ];
+            let theta2 = (-w[0]).atan2(w[1]);
+            let i = instance_at(h, k, p, [theta1, theta2]);
+            checked += 1;
+            let s = i.solve();
+            assert!(s.is_exact() && s.len() <= 4);
+            for &t in s.iter() {
+                assert!(i.residual(t) <= 1e-13 * i.size, "{t:?}");
+            }
+            assert!(
+                s.iter()
+                    .any(|t| (0..2).all(|j| angle_gap(t[j], i.theta[j]) < 1e-6)),
+                "tangent {:?} not among {:?}",
+                i.theta,
+                s.as_slice()
+            );
         }
     }
 

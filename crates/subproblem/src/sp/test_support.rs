@@ -68,3 +68,25 @@ impl Instances {
             .random_range(-std::f64::consts::PI..std::f64::consts::PI)
     }
 }
+
+/// Vectors that break naive formulas: zero, tiny, huge, along a coordinate axis, or random.
+pub fn awkward_point() -> impl Strategy<Value = Vec3> {
+    prop_oneof![
+        point(),
+        Just([0.0; 3]),
+        point().prop_map(|v| scale(1e-14, v)),
+        point().prop_map(|v| scale(1e9, v)),
+        Just([0.0, 0.0, 1.0]),
+        Just([1.0, 0.0, 0.0]),
+    ]
+}
+
+/// Axes that are often parallel, antiparallel or equal to each other.
+pub fn awkward_axis() -> impl Strategy<Value = Vec3> {
+    prop_oneof![
+        unit(),
+        Just([0.0, 0.0, 1.0]),
+        Just([0.0, 0.0, -1.0]),
+        Just([1.0, 0.0, 0.0]),
+    ]
+}
