@@ -1,7 +1,7 @@
 //! Why a subproblem has no answer to give: invalid input, or a degenerate instance whose
 //! solutions are not a finite set. The checks every subproblem shares live here too.
 
-use super::vector::{Vec3, cross, dot, is_finite, norm};
+use super::vector::{Vec3, cross, dot, is_finite, norm, perpendicular};
 
 /// How far an axis's length may be from 1: inputs normalised in double precision are within
 /// a few 1e-16, and a larger error would show up in every residual.
@@ -127,6 +127,22 @@ pub(crate) fn not_parallel(
 ) -> Result<(), SubproblemError> {
     if norm(cross(a, b)) <= DEGENERACY_TOLERANCE {
         Err(SubproblemError::ParallelAxes { first, second })
+    } else {
+        Ok(())
+    }
+}
+
+/// Checks that `p` is not on the unit axis `k` (its part ⊥ `k` not negligible against the
+/// instance's `size`).
+pub(crate) fn off_axis(
+    p: Vec3,
+    k: Vec3,
+    size: f64,
+    point: &'static str,
+    axis: &'static str,
+) -> Result<(), SubproblemError> {
+    if negligible(perpendicular(p, k), size) {
+        Err(SubproblemError::PointOnAxis { point, axis })
     } else {
         Ok(())
     }

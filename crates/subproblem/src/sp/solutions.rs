@@ -115,6 +115,15 @@ impl<T: Copy, const N: usize> Solutions<T, N> {
         self.fit = fit;
     }
 
+    /// Marks the solutions as least-squares with residual `error` unless it is within
+    /// [`EXACT_TOLERANCE`] of the instance's `size` (then they stay exact: an answer that
+    /// rounding alone keeps from being exact).
+    pub(crate) fn settle_fit(&mut self, error: f64, size: f64) {
+        if error > EXACT_TOLERANCE * size {
+            self.fit = Fit::LeastSquares { error };
+        }
+    }
+
     /// How the solutions relate to the equation.
     ///
     /// ```

@@ -1,7 +1,7 @@
 //! Subproblem 1 (Paden–Kahan): the rotation about an axis that brings one point to another.
 
-use super::error::{SubproblemError, finite, negligible, unit_axis};
-use super::solutions::{EXACT_TOLERANCE, Fit, Solutions};
+use super::error::{SubproblemError, finite, off_axis, unit_axis};
+use super::solutions::Solutions;
 use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate, sub};
 
 /// Subproblem 1: the angle `θ` with `R(k, θ) p1 = p2`, for a unit axis `k` through the
@@ -28,25 +28,13 @@ pub fn sp1(p1: Vec3, p2: Vec3, k: Vec3) -> Result<Solutions<f64, 1>, SubproblemE
     finite(p2, "p2")?;
     unit_axis(k, "k")?;
     let size = norm(p1).max(norm(p2));
-    if negligible(perpendicular(p1, k), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p1",
-            axis: "k",
-        });
-    }
-    if negligible(perpendicular(p2, k), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p2",
-            axis: "k",
-        });
-    }
+    off_axis(p1, k, size, "p1", "k")?;
+    off_axis(p2, k, size, "p2", "k")?;
     let theta = rotation_angle(p1, p2, k);
     let error = norm(sub(rotate(k, theta, p1), p2));
     let mut s = Solutions::new();
     s.push(theta);
-    if error > EXACT_TOLERANCE * size {
-        s.set_fit(Fit::LeastSquares { error });
-    }
+    s.settle_fit(error, size);
     Ok(s)
 }
 

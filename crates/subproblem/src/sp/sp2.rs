@@ -1,11 +1,11 @@
 //! Subproblem 2 (Paden–Kahan): two rotations about intersecting axes that bring two points
 //! together.
 
-use super::error::{SubproblemError, finite, negligible, not_parallel, unit_axis};
-use super::solutions::{EXACT_TOLERANCE, Fit, Solutions};
+use super::error::{SubproblemError, finite, not_parallel, off_axis, unit_axis};
+use super::solutions::Solutions;
 use super::sp1::rotation_angle;
-use super::trig_equation::solve_cos_sin;
-use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate, scale, sub};
+use super::trig_equation::solve_rotated_projection;
+use super::vector::{Vec3, dot, norm, rotate, scale, sub};
 
 /// Subproblem 2: the angle pairs `[θ1, θ2]` with `R(k1, θ1) p1 = R(k2, θ2) p2`, for unit
 /// axes `k1`, `k2` through the origin that are not parallel.
@@ -49,25 +49,11 @@ pub fn sp2(
     not_parallel(k1, k2, "k1", "k2")?;
     let (len1, len2) = (norm(p1), norm(p2));
     let size = len1.max(len2);
-    if negligible(perpendicular(p1, k1), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p1",
-            axis: "k1",
-        });
-    }
-    if negligible(perpendicular(p2, k2), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p2",
-            axis: "k2",
-        });
-    }
+    off_axis(p1, k1, size, "p1", "k1")?;
+    off_axis(p2, k2, size, "p2", "k2")?;
     // On unit directions, R(k2, θ2) keeps the height along k2, so R(k1, θ1) u1 must have u2's.
     let (u1, u2) = (scale(1.0 / len1, p1), scale(1.0 / len2, p2));
-    let roots = solve_cos_sin(
-        dot(k2, perpendicular(u1, k1)),
-        dot(k2, cross(k1, u1)),
-        dot(k2, u2) - dot(k2, k1) * dot(k1, u1),
-    );
+    let roots = solve_rotated_projection(k2, u1, k1, dot(k2, u2));
     let mut s = Solutions::new();
     let mut worst = 0.0_f64;
     for &theta1 in roots.angles.iter() {
@@ -76,9 +62,7 @@ pub fn sp2(
         worst = worst.max(norm(sub(q, rotate(k2, theta2, p2))));
         s.push([theta1, theta2]);
     }
-    if worst > EXACT_TOLERANCE * size {
-        s.set_fit(Fit::LeastSquares { error: worst });
-    }
+    s.settle_fit(worst, size);
     Ok(s)
 }
 
@@ -86,6 +70,7 @@ pub fn sp2(
 mod tests {
     use super::*;
     use crate::sp::test_support::{Instances, angle, angle_gap, point, unit};
+    use crate::sp::vector::{cross, perpendicular};
     use proptest::prelude::*;
 
     fn gap(a: Vec3, b: Vec3) -> f64 {

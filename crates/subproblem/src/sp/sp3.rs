@@ -1,10 +1,10 @@
 //! Subproblem 3 (Paden–Kahan): the rotations that put a point at a given distance from
 //! another.
 
-use super::error::{SubproblemError, finite, finite_scalar, negligible, unit_axis};
-use super::solutions::{EXACT_TOLERANCE, Fit, Solutions};
-use super::trig_equation::solve_cos_sin;
-use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate, sub};
+use super::error::{SubproblemError, finite, finite_scalar, off_axis, unit_axis};
+use super::solutions::Solutions;
+use super::trig_equation::solve_rotated_projection;
+use super::vector::{Vec3, dot, norm, rotate, sub};
 
 /// Subproblem 3: the angles `θ` with `‖R(k, θ) p1 − p2‖ = d`, for a unit axis `k` through
 /// the origin and a distance `d ≥ 0`.
@@ -45,32 +45,18 @@ pub fn sp3(p1: Vec3, p2: Vec3, k: Vec3, d: f64) -> Result<Solutions<f64, 2>, Sub
         });
     }
     let size = norm(p1).max(norm(p2)).max(d);
-    for (point, v) in [("p1", p1), ("p2", p2)] {
-        if negligible(perpendicular(v, k), size) {
-            return Err(SubproblemError::PointOnAxis { point, axis: "k" });
-        }
-    }
+    off_axis(p1, k, size, "p1", "k")?;
+    off_axis(p2, k, size, "p2", "k")?;
     let target = 0.5 * (dot(p1, p1) + dot(p2, p2) - d * d);
-    let roots = solve_cos_sin(
-        dot(p2, perpendicular(p1, k)),
-        dot(p2, cross(k, p1)),
-        target - dot(p2, k) * dot(k, p1),
-    );
-    let mut s = roots.angles;
-    if !roots.has_roots {
-        let theta = s.first().unwrap_or_default();
-        let error = (norm(sub(rotate(k, theta, p1), p2)) - d).abs();
-        if error > EXACT_TOLERANCE * size {
-            s.set_fit(Fit::LeastSquares { error });
-        }
-    }
-    Ok(s)
+    let residual = |theta: f64| (norm(sub(rotate(k, theta, p1), p2)) - d).abs();
+    Ok(solve_rotated_projection(p2, p1, k, target).into_solutions(residual, size))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sp::test_support::{angle, angle_gap, best_nearby_or_on_grid, point, unit};
+    use crate::sp::vector::{cross, perpendicular};
     use proptest::prelude::*;
 
     proptest! {

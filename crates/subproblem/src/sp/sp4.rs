@@ -1,9 +1,9 @@
 //! Subproblem 4 (IK-Geo): the rotations that bring a point to a plane.
 
-use super::error::{SubproblemError, finite, finite_scalar, negligible, unit_axis};
-use super::solutions::{EXACT_TOLERANCE, Fit, Solutions};
-use super::trig_equation::solve_cos_sin;
-use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate};
+use super::error::{SubproblemError, finite, finite_scalar, negligible, off_axis, unit_axis};
+use super::solutions::Solutions;
+use super::trig_equation::solve_rotated_projection;
+use super::vector::{Vec3, dot, norm, perpendicular, rotate};
 
 /// Subproblem 4: the angles `θ` with `hᵀ R(k, θ) p = d` — the rotations of `p` about the unit
 /// axis `k` that put it on the plane `{x : hᵀx = d}`.
@@ -34,39 +34,22 @@ pub fn sp4(h: Vec3, p: Vec3, k: Vec3, d: f64) -> Result<Solutions<f64, 2>, Subpr
     unit_axis(k, "k")?;
     finite_scalar(d, "d")?;
     let (h_len, p_len) = (norm(h), norm(p));
-    if negligible(perpendicular(p, k), p_len) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p",
-            axis: "k",
-        });
-    }
+    off_axis(p, k, p_len, "p", "k")?;
     if negligible(perpendicular(h, k), h_len) {
         return Err(SubproblemError::DirectionAlongAxis {
             direction: "h",
             axis: "k",
         });
     }
-    // hᵀR(k,θ)p = hᵀk kᵀp + cos θ hᵀp⊥ + sin θ hᵀ(k × p).
-    let roots = solve_cos_sin(
-        dot(h, perpendicular(p, k)),
-        dot(h, cross(k, p)),
-        d - dot(h, k) * dot(k, p),
-    );
-    let mut s = roots.angles;
-    if !roots.has_roots {
-        let theta = s.first().unwrap_or_default();
-        let error = (dot(h, rotate(k, theta, p)) - d).abs();
-        if error > EXACT_TOLERANCE * (h_len * p_len).max(d.abs()) {
-            s.set_fit(Fit::LeastSquares { error });
-        }
-    }
-    Ok(s)
+    let residual = |theta: f64| (dot(h, rotate(k, theta, p)) - d).abs();
+    Ok(solve_rotated_projection(h, p, k, d).into_solutions(residual, (h_len * p_len).max(d.abs())))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sp::test_support::{angle, angle_gap, best_nearby_or_on_grid, point, unit};
+    use crate::sp::vector::cross;
     use proptest::prelude::*;
 
     proptest! {

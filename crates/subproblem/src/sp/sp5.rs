@@ -1,7 +1,7 @@
 //! Subproblem 5 (IK-Geo): three rotations that close a loop of offsets.
 
 use super::ellipse_intersection::{AngleEllipse, intersect};
-use super::error::{SubproblemError, finite, negligible, not_parallel, unit_axis};
+use super::error::{SubproblemError, finite, negligible, not_parallel, off_axis, unit_axis};
 use super::solutions::{EXACT_TOLERANCE, Solutions};
 use super::sp1::rotation_angle;
 use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate, scale, sub};
@@ -59,18 +59,8 @@ pub fn sp5(
     not_parallel(k1, k2, "k1", "k2")?;
     not_parallel(k3, k2, "k3", "k2")?;
     let size = (norm(p0) + norm(p1)).max(norm(p2) + norm(p3));
-    if negligible(perpendicular(p1, k1), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p1",
-            axis: "k1",
-        });
-    }
-    if negligible(perpendicular(p3, k3), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p3",
-            axis: "k3",
-        });
-    }
+    off_axis(p1, k1, size, "p1", "k1")?;
+    off_axis(p3, k3, size, "p3", "k3")?;
     let left = Circle::swept(p0, p1, k1);
     let right = Circle::swept(p2, p3, k3);
     let pairs = intersect(
@@ -137,7 +127,7 @@ impl Circle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sp::test_support::{Instances, angle_gap};
+    use crate::sp::test_support::{Instances, assert_exact_with_generating};
 
     /// A random instance closed by known angles, with its size and whether it is generic (the
     /// two conditions cross transversally at the generating angles, so the solution is
@@ -198,17 +188,7 @@ mod tests {
             let [p0, p1, p2, p3] = i.p;
             let [k1, k2, k3] = i.k;
             let s = sp5(p0, p1, p2, p3, k1, k2, k3).unwrap();
-            assert!(s.is_exact() && s.len() <= 4);
-            for &t in s.iter() {
-                assert!(residual(&i, t) <= 1e-13 * i.size, "{t:?}");
-            }
-            assert!(
-                s.iter()
-                    .any(|t| (0..3).all(|j| angle_gap(t[j], i.theta[j]) < 1e-8)),
-                "generating {:?} not among {:?}",
-                i.theta,
-                s.as_slice()
-            );
+            assert_exact_with_generating(&s, |t| residual(&i, t), i.size, i.theta, 1e-8);
         }
         assert!(generic > 10_000, "only {generic} generic instances");
     }

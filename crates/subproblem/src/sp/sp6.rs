@@ -94,7 +94,7 @@ pub fn sp6(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sp::test_support::{Instances, angle_gap};
+    use crate::sp::test_support::{Instances, assert_exact_with_generating};
     use crate::sp::vector::scale;
 
     struct Instance {
@@ -135,18 +135,9 @@ mod tests {
             sp6(self.h, self.k, self.p, self.d[0], self.d[1]).unwrap()
         }
 
-        fn check(&self, s: &Solutions<[f64; 2], 4>) {
-            assert!(s.is_exact() && s.len() <= 4);
-            for &t in s.iter() {
-                assert!(self.residual(t) <= 1e-13 * self.size, "{t:?}");
-            }
-            assert!(
-                s.iter()
-                    .any(|t| (0..2).all(|j| angle_gap(t[j], self.theta[j]) < 1e-8)),
-                "generating {:?} not among {:?}",
-                self.theta,
-                s.as_slice()
-            );
+        fn check(&self, s: &Solutions<[f64; 2], 4>, angle_tolerance: f64) {
+            let residual = |t| self.residual(t);
+            assert_exact_with_generating(s, residual, self.size, self.theta, angle_tolerance);
         }
     }
 
@@ -185,7 +176,7 @@ mod tests {
                 continue;
             }
             generic += 1;
-            i.check(&i.solve());
+            i.check(&i.solve(), 1e-8);
         }
         assert!(generic > 10_000, "only {generic} generic instances");
     }
@@ -209,7 +200,7 @@ mod tests {
             }
             checked += 1;
             let s = i.solve();
-            i.check(&s);
+            i.check(&s, 1e-8);
             assert_eq!(s.len(), 4);
         }
     }
@@ -252,18 +243,8 @@ mod tests {
             let theta2 = (-w[0]).atan2(w[1]);
             let i = instance_at(h, k, p, [theta1, theta2]);
             checked += 1;
-            let s = i.solve();
-            assert!(s.is_exact() && s.len() <= 4);
-            for &t in s.iter() {
-                assert!(i.residual(t) <= 1e-13 * i.size, "{t:?}");
-            }
-            assert!(
-                s.iter()
-                    .any(|t| (0..2).all(|j| angle_gap(t[j], i.theta[j]) < 1e-6)),
-                "tangent {:?} not among {:?}",
-                i.theta,
-                s.as_slice()
-            );
+            // A double root is determined to √ε only.
+            i.check(&i.solve(), 1e-6);
         }
     }
 

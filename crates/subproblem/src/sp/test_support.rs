@@ -1,5 +1,6 @@
 //! Random instances for the subproblems' tests: proptest strategies and seeded generators.
 
+use super::solutions::Solutions;
 use super::vector::{Vec3, norm, scale};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
@@ -26,6 +27,28 @@ pub fn angle() -> impl Strategy<Value = f64> {
 pub fn angle_gap(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(std::f64::consts::TAU);
     d.min(std::f64::consts::TAU - d)
+}
+
+/// Checks the answer to an instance built from the `generating` angles: exact, each solution
+/// within `1e-13 size` of satisfying the equation (`residual`), the generating angles among
+/// them to `angle_tolerance`.
+pub fn assert_exact_with_generating<const M: usize, const N: usize>(
+    s: &Solutions<[f64; M], N>,
+    residual: impl Fn([f64; M]) -> f64,
+    size: f64,
+    generating: [f64; M],
+    angle_tolerance: f64,
+) {
+    assert!(s.is_exact());
+    for &t in s.iter() {
+        assert!(residual(t) <= 1e-13 * size, "{t:?} leaves {}", residual(t));
+    }
+    assert!(
+        s.iter()
+            .any(|t| (0..M).all(|j| angle_gap(t[j], generating[j]) < angle_tolerance)),
+        "generating {generating:?} not among {:?}",
+        s.as_slice()
+    );
 }
 
 /// A seeded generator of random instances, for bulk loops too slow for proptest.

@@ -1,6 +1,8 @@
-//! The equation `a cos θ + b sin θ = c`, which subproblems 2–4 reduce to.
+//! The equation `a cos θ + b sin θ = c`, which subproblems 2–4 reduce to, in particular as
+//! `hᵀ R(k, θ) p = c`.
 
 use super::solutions::Solutions;
+use super::vector::{Vec3, cross, dot, perpendicular};
 
 /// The roots of `a cos θ + b sin θ = c`, or its least-squares angle.
 #[derive(Debug, Clone, Copy)]
@@ -10,6 +12,28 @@ pub(crate) struct CosSinRoots {
     /// `false` when `|c| > hypot(a, b)`: `angles` then holds the one angle that brings the
     /// left side closest to `c`.
     pub has_roots: bool,
+}
+
+impl CosSinRoots {
+    /// The angles as a subproblem's answer: exact roots, or the least-squares angle flagged
+    /// with its `residual` (in the subproblem's own terms) against the instance's `size`.
+    pub fn into_solutions(self, residual: impl Fn(f64) -> f64, size: f64) -> Solutions<f64, 2> {
+        let mut s = self.angles;
+        if !self.has_roots {
+            s.settle_fit(residual(s.first().unwrap_or_default()), size);
+        }
+        s
+    }
+}
+
+/// Solves `hᵀ R(k, θ) p = c` (unit `k`; `h` and `p` not on `k`), whose left side is
+/// `hᵀk kᵀp + cos θ hᵀp⊥ + sin θ hᵀ(k × p)`.
+pub(crate) fn solve_rotated_projection(h: Vec3, p: Vec3, k: Vec3, c: f64) -> CosSinRoots {
+    solve_cos_sin(
+        dot(h, perpendicular(p, k)),
+        dot(h, cross(k, p)),
+        c - dot(h, k) * dot(k, p),
+    )
 }
 
 /// Solves `a cos θ + b sin θ = c` for `θ ∈ (−π, π]`; `(a, b)` must not be zero.
