@@ -127,7 +127,10 @@ impl Circle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sp::test_support::{Instances, assert_exact_with_generating};
+    use crate::sp::sp4;
+    use crate::sp::test_support::{
+        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+    };
 
     /// A random instance closed by known angles, with its size and whether it is generic (the
     /// two conditions cross transversally at the generating angles, so the solution is
@@ -191,6 +194,51 @@ mod tests {
             assert_exact_with_generating(&s, |t| residual(&i, t), i.size, i.theta, 1e-8);
         }
         assert!(generic > 10_000, "only {generic} generic instances");
+    }
+
+    /// The solutions are all there: their count equals an independent count of sign changes
+    /// along a grid of `θ1` (`θ3` from the height along `k2` by subproblem 4, the remaining
+    /// condition equal lengths), on instances whose solutions are a few grid steps apart.
+    #[test]
+    fn no_solution_is_missed() {
+        let mut instances = Instances::new(12);
+        let n = 4_000;
+        let step = std::f64::consts::TAU / n as f64;
+        let mut compared = 0;
+        while compared < 1_000 {
+            let i = instance(&mut instances);
+            let [p0, p1, p2, p3] = i.p;
+            let [k1, k2, k3] = i.k;
+            let Ok(s) = sp5(p0, p1, p2, p3, k1, k2, k3) else {
+                continue;
+            };
+            let close = s.iter().enumerate().any(|(a, x)| {
+                s.iter()
+                    .skip(a + 1)
+                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
+            });
+            if close {
+                continue;
+            }
+            let branches = |t1: f64| {
+                let x = add(p0, rotate(k1, t1, p1));
+                match sp4(k2, p3, k3, dot(k2, x) - dot(k2, p2)) {
+                    Ok(r) if r.is_exact() && r.len() == 2 => {
+                        let g =
+                            |t3: f64| Some(dot(x, x) - norm(add(p2, rotate(k3, t3, p3))).powi(2));
+                        [g(r.as_slice()[0]), g(r.as_slice()[1])]
+                    }
+                    _ => [None, None],
+                }
+            };
+            compared += 1;
+            assert_eq!(
+                count_roots_on_two_branches(n, branches),
+                s.len(),
+                "{:?}",
+                s.as_slice()
+            );
+        }
     }
 
     #[test]

@@ -94,7 +94,10 @@ pub fn sp6(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sp::test_support::{Instances, assert_exact_with_generating};
+    use crate::sp::sp4;
+    use crate::sp::test_support::{
+        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+    };
     use crate::sp::vector::scale;
 
     struct Instance {
@@ -179,6 +182,48 @@ mod tests {
             i.check(&i.solve(), 1e-8);
         }
         assert!(generic > 10_000, "only {generic} generic instances");
+    }
+
+    /// The solutions are all there: their count equals an independent count of sign changes
+    /// along a grid of `θ1` (`θ2` from the first equation by subproblem 4), on instances
+    /// whose solutions are more than a few grid steps apart.
+    #[test]
+    fn no_solution_is_missed() {
+        let mut instances = Instances::new(11);
+        let n = 4_000;
+        let mut compared = 0;
+        while compared < 1_000 {
+            let h = [0; 4].map(|_| instances.point());
+            let k = [0; 4].map(|_| instances.unit());
+            let p = [0; 4].map(|_| instances.point());
+            let i = instance(&mut instances, h, k, p);
+            let Ok(s) = sp6(h, k, p, i.d[0], i.d[1]) else {
+                continue;
+            };
+            let step = std::f64::consts::TAU / n as f64;
+            let close = s.iter().enumerate().any(|(a, x)| {
+                s.iter()
+                    .skip(a + 1)
+                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
+            });
+            if close {
+                continue;
+            }
+            let branches = |t1: f64| match sp4(h[1], p[1], k[1], i.d[0] - i.side(0, t1)) {
+                Ok(r) if r.is_exact() && r.len() == 2 => {
+                    let g = |t2: f64| Some(i.side(2, t1) + i.side(3, t2) - i.d[1]);
+                    [g(r.as_slice()[0]), g(r.as_slice()[1])]
+                }
+                _ => [None, None],
+            };
+            compared += 1;
+            assert_eq!(
+                count_roots_on_two_branches(n, branches),
+                s.len(),
+                "{:?}",
+                s.as_slice()
+            );
+        }
     }
 
     /// Both angles' ellipses flat (the two equations weigh the same projections): the system

@@ -113,3 +113,30 @@ pub fn awkward_axis() -> impl Strategy<Value = Vec3> {
         Just([1.0, 0.0, 0.0]),
     ]
 }
+
+/// An independent count of the solutions of a two-angle system, for checking that a
+/// subproblem finds them all: for `n` grid angles `θ`, `branches(θ)` gives the remaining
+/// condition's signed residual on each of the (at most two) branches that solve the first
+/// condition, or `None` where they do not exist. Roots are sign changes along a branch
+/// between neighbouring angles, and between the two branches where they end (they join
+/// there). Two roots within one grid step cancel: callers skip such instances.
+pub fn count_roots_on_two_branches(n: usize, branches: impl Fn(f64) -> [Option<f64>; 2]) -> usize {
+    let values: Vec<_> = (0..n)
+        .map(|i| branches(std::f64::consts::TAU * i as f64 / n as f64))
+        .collect();
+    let opposite =
+        |x: Option<f64>, y: Option<f64>| matches!((x, y), (Some(x), Some(y)) if x * y < 0.0);
+    let mut count = 0;
+    for i in 0..n {
+        let j = (i + 1) % n;
+        count += (0..2)
+            .filter(|&b| opposite(values[i][b], values[j][b]))
+            .count();
+        let (here, next) = (values[i][0].is_some(), values[j][0].is_some());
+        if here != next {
+            let end = if here { i } else { j };
+            count += usize::from(opposite(values[end][0], values[end][1]));
+        }
+    }
+    count
+}
