@@ -1,5 +1,13 @@
 //! Why a subproblem has no answer to give: invalid input, or a degenerate instance whose
 //! solutions are not a finite set. The checks every subproblem shares live here too.
+//!
+//! ```
+//! use subproblem::sp::{sp2, SubproblemError};
+//! let z = [0.0, 0.0, 1.0];
+//! let e = sp2([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], z, z).unwrap_err();
+//! assert_eq!(e, SubproblemError::ParallelAxes { first: "k1", second: "k2" });
+//! assert_eq!(e.to_string(), "axes k1 and k2 are parallel");
+//! ```
 
 use super::vector::{Vec3, cross, dot, is_finite, norm, perpendicular};
 

@@ -10,11 +10,25 @@
 //! change brackets exactly one root, which a safeguarded Newton iteration converges to at full
 //! precision. A critical point where the polynomial vanishes to rounding is a double (or
 //! higher) root and is reported once. No allocation, no complex arithmetic.
+//!
+//! ```
+//! use subproblem::sp::polynomial::real_roots;
+//! // x⁴ − 5x² + 4 = (x² − 1)(x² − 4)
+//! let roots = real_roots([4.0, 0.0, -5.0, 0.0, 1.0]).unwrap();
+//! let expected = [-2.0, -1.0, 1.0, 2.0];
+//! assert!(roots.iter().zip(expected).all(|(r, e)| (r - e).abs() < 1e-15));
+//! ```
 
 use super::error::SubproblemError;
 use super::solutions::Solutions;
 
 /// The real roots of a polynomial, in increasing order, each multiple root once.
+///
+/// ```
+/// use subproblem::sp::polynomial::{real_roots, Roots};
+/// let roots: Roots = real_roots([-1.0, 0.0, 1.0, 0.0, 0.0]).unwrap();
+/// assert_eq!(roots.as_slice(), &[-1.0, 1.0]);
+/// ```
 pub type Roots = Solutions<f64, 4>;
 
 /// The relative size (against `Σ |c_i| max(1, |x|)^i`, the scale of `p(x)`'s error when its

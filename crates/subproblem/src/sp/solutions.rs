@@ -1,7 +1,24 @@
 //! The answer of a subproblem: a few solutions in a fixed-capacity list (no allocation), and
 //! whether they solve the equation exactly or are its least-squares answer.
+//!
+//! ```
+//! use subproblem::sp::{sp3, Fit};
+//! // No point of the unit circle about z is 3 away from (1, 0, 0): the farthest, (−1, 0, 0),
+//! // is 2 away, one short.
+//! let s = sp3([1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], 3.0).unwrap();
+//! assert_eq!(s.len(), 1);
+//! assert!(matches!(s.fit(), Fit::LeastSquares { error } if (error - 1.0).abs() < 1e-15));
+//! ```
 
 /// How the returned solutions relate to the subproblem's equation.
+///
+/// ```
+/// use subproblem::sp::{sp1, Fit};
+/// let z = [0.0, 0.0, 1.0];
+/// assert_eq!(sp1([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], z).unwrap().fit(), Fit::Exact);
+/// let lifted = sp1([1.0, 0.0, 0.0], [0.0, 1.0, 0.5], z).unwrap();
+/// assert!(matches!(lifted.fit(), Fit::LeastSquares { error } if (error - 0.5).abs() < 1e-15));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Fit {
     /// Every solution satisfies the equation (to rounding: its residual is at most

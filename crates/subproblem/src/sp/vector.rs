@@ -1,7 +1,21 @@
 //! Three-vectors as `[f64; 3]` (the representation `dq-core` and `chain` use) and the few
 //! operations the subproblems need, among them the rotation `R(k, θ)` about a unit axis.
+//!
+//! ```
+//! use subproblem::sp::vector::{cross, dot, rotate};
+//! let (x, z) = ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]);
+//! let turned = rotate(z, 0.3, x);
+//! assert!((dot(turned, x) - 0.3f64.cos()).abs() < 1e-15);
+//! assert!((cross(x, turned)[2] - 0.3f64.sin()).abs() < 1e-15);
+//! ```
 
 /// A vector or point in three dimensions.
+///
+/// ```
+/// use subproblem::sp::vector::{norm, Vec3};
+/// let v: Vec3 = [2.0, 3.0, 6.0];
+/// assert_eq!(norm(v), 7.0);
+/// ```
 pub type Vec3 = [f64; 3];
 
 /// The dot product `a · b`.
