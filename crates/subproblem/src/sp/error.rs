@@ -1,7 +1,15 @@
 //! Why a subproblem has no answer to give: invalid input, or a degenerate instance whose
 //! solutions are not a finite set. The checks every subproblem shares live here too.
+//!
+//! ```
+//! use subproblem::sp::{sp2, SubproblemError};
+//! let z = [0.0, 0.0, 1.0];
+//! let e = sp2([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], z, z).unwrap_err();
+//! assert_eq!(e, SubproblemError::ParallelAxes { first: "k1", second: "k2" });
+//! assert_eq!(e.to_string(), "axes k1 and k2 are parallel");
+//! ```
 
-use super::vector::{Vec3, cross, dot, is_finite, norm};
+use super::vector::{Vec3, cross, dot, is_finite, norm, perpendicular};
 
 /// How far an axis's length may be from 1: inputs normalised in double precision are within
 /// a few 1e-16, and a larger error would show up in every residual.
@@ -127,6 +135,22 @@ pub(crate) fn not_parallel(
 ) -> Result<(), SubproblemError> {
     if norm(cross(a, b)) <= DEGENERACY_TOLERANCE {
         Err(SubproblemError::ParallelAxes { first, second })
+    } else {
+        Ok(())
+    }
+}
+
+/// Checks that `p` is not on the unit axis `k` (its part ⊥ `k` not negligible against the
+/// instance's `size`).
+pub(crate) fn off_axis(
+    p: Vec3,
+    k: Vec3,
+    size: f64,
+    point: &'static str,
+    axis: &'static str,
+) -> Result<(), SubproblemError> {
+    if negligible(perpendicular(p, k), size) {
+        Err(SubproblemError::PointOnAxis { point, axis })
     } else {
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! Subproblem 5 (IK-Geo): three rotations that close a loop of offsets.
 
 use super::ellipse_intersection::{AngleEllipse, intersect};
-use super::error::{SubproblemError, finite, negligible, not_parallel, unit_axis};
+use super::error::{SubproblemError, finite, negligible, not_parallel, off_axis, unit_axis};
 use super::solutions::{EXACT_TOLERANCE, Solutions};
 use super::sp1::rotation_angle;
 use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate, scale, sub};
@@ -59,18 +59,8 @@ pub fn sp5(
     not_parallel(k1, k2, "k1", "k2")?;
     not_parallel(k3, k2, "k3", "k2")?;
     let size = (norm(p0) + norm(p1)).max(norm(p2) + norm(p3));
-    if negligible(perpendicular(p1, k1), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p1",
-            axis: "k1",
-        });
-    }
-    if negligible(perpendicular(p3, k3), size) {
-        return Err(SubproblemError::PointOnAxis {
-            point: "p3",
-            axis: "k3",
-        });
-    }
+    off_axis(p1, k1, size, "p1", "k1")?;
+    off_axis(p3, k3, size, "p3", "k3")?;
     let left = Circle::swept(p0, p1, k1);
     let right = Circle::swept(p2, p3, k3);
     let pairs = intersect(
@@ -83,9 +73,12 @@ pub fn sp5(
         let x = add(p0, rotate(k1, theta1, p1));
         let y = add(p2, rotate(k3, theta3, p3));
         if negligible(perpendicular(y, k2), size) {
-            return Err(SubproblemError::Degenerate {
-                why: "a solution's point lies on k2, which leaves θ2 free",
-            });
+            if norm(sub(x, y)) <= EXACT_TOLERANCE * size {
+                return Err(SubproblemError::Degenerate {
+                    why: "a solution's point lies on k2, which leaves θ2 free",
+                });
+            }
+            continue; // y on the axis stays where it is, and x is elsewhere
         }
         let theta2 = rotation_angle(y, x, k2);
         if norm(sub(x, rotate(k2, theta2, y))) <= EXACT_TOLERANCE * size {
@@ -134,7 +127,10 @@ impl Circle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sp::test_support::{Instances, angle_gap};
+    use crate::sp::sp4;
+    use crate::sp::test_support::{
+        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+    };
 
     /// A random instance closed by known angles, with its size and whether it is generic (the
     /// two conditions cross transversally at the generating angles, so the solution is
@@ -195,19 +191,54 @@ mod tests {
             let [p0, p1, p2, p3] = i.p;
             let [k1, k2, k3] = i.k;
             let s = sp5(p0, p1, p2, p3, k1, k2, k3).unwrap();
-            assert!(s.is_exact() && s.len() <= 4);
-            for &t in s.iter() {
-                assert!(residual(&i, t) <= 1e-13 * i.size, "{t:?}");
-            }
-            assert!(
+            assert_exact_with_generating(&s, |t| residual(&i, t), i.size, i.theta, 1e-8);
+        }
+        assert!(generic > 10_000, "only {generic} generic instances");
+    }
+
+    /// The solutions are all there: their count equals an independent count of sign changes
+    /// along a grid of `θ1` (`θ3` from the height along `k2` by subproblem 4, the remaining
+    /// condition equal lengths), on instances whose solutions are a few grid steps apart.
+    #[test]
+    fn no_solution_is_missed() {
+        let mut instances = Instances::new(12);
+        let n = 4_000;
+        let step = std::f64::consts::TAU / n as f64;
+        let mut compared = 0;
+        while compared < 1_000 {
+            let i = instance(&mut instances);
+            let [p0, p1, p2, p3] = i.p;
+            let [k1, k2, k3] = i.k;
+            let Ok(s) = sp5(p0, p1, p2, p3, k1, k2, k3) else {
+                continue;
+            };
+            let close = s.iter().enumerate().any(|(a, x)| {
                 s.iter()
-                    .any(|t| (0..3).all(|j| angle_gap(t[j], i.theta[j]) < 1e-8)),
-                "generating {:?} not among {:?}",
-                i.theta,
+                    .skip(a + 1)
+                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
+            });
+            if close {
+                continue;
+            }
+            let branches = |t1: f64| {
+                let x = add(p0, rotate(k1, t1, p1));
+                match sp4(k2, p3, k3, dot(k2, x) - dot(k2, p2)) {
+                    Ok(r) if r.is_exact() && r.len() == 2 => {
+                        let g =
+                            |t3: f64| Some(dot(x, x) - norm(add(p2, rotate(k3, t3, p3))).powi(2));
+                        [g(r.as_slice()[0]), g(r.as_slice()[1])]
+                    }
+                    _ => [None, None],
+                }
+            };
+            compared += 1;
+            assert_eq!(
+                count_roots_on_two_branches(n, branches),
+                s.len(),
+                "{:?}",
                 s.as_slice()
             );
         }
-        assert!(generic > 10_000, "only {generic} generic instances");
     }
 
     #[test]

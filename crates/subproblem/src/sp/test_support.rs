@@ -1,5 +1,6 @@
 //! Random instances for the subproblems' tests: proptest strategies and seeded generators.
 
+use super::solutions::Solutions;
 use super::vector::{Vec3, norm, scale};
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
@@ -26,6 +27,28 @@ pub fn angle() -> impl Strategy<Value = f64> {
 pub fn angle_gap(a: f64, b: f64) -> f64 {
     let d = (a - b).rem_euclid(std::f64::consts::TAU);
     d.min(std::f64::consts::TAU - d)
+}
+
+/// Checks the answer to an instance built from the `generating` angles: exact, each solution
+/// within `1e-13 size` of satisfying the equation (`residual`), the generating angles among
+/// them to `angle_tolerance`.
+pub fn assert_exact_with_generating<const M: usize, const N: usize>(
+    s: &Solutions<[f64; M], N>,
+    residual: impl Fn([f64; M]) -> f64,
+    size: f64,
+    generating: [f64; M],
+    angle_tolerance: f64,
+) {
+    assert!(s.is_exact());
+    for &t in s.iter() {
+        assert!(residual(t) <= 1e-13 * size, "{t:?} leaves {}", residual(t));
+    }
+    assert!(
+        s.iter()
+            .any(|t| (0..M).all(|j| angle_gap(t[j], generating[j]) < angle_tolerance)),
+        "generating {generating:?} not among {:?}",
+        s.as_slice()
+    );
 }
 
 /// A seeded generator of random instances, for bulk loops too slow for proptest.
@@ -67,4 +90,53 @@ impl Instances {
         self.0
             .random_range(-std::f64::consts::PI..std::f64::consts::PI)
     }
+}
+
+/// Vectors that break naive formulas: zero, tiny, huge, along a coordinate axis, or random.
+pub fn awkward_point() -> impl Strategy<Value = Vec3> {
+    prop_oneof![
+        point(),
+        Just([0.0; 3]),
+        point().prop_map(|v| scale(1e-14, v)),
+        point().prop_map(|v| scale(1e9, v)),
+        Just([0.0, 0.0, 1.0]),
+        Just([1.0, 0.0, 0.0]),
+    ]
+}
+
+/// Axes that are often parallel, antiparallel or equal to each other.
+pub fn awkward_axis() -> impl Strategy<Value = Vec3> {
+    prop_oneof![
+        unit(),
+        Just([0.0, 0.0, 1.0]),
+        Just([0.0, 0.0, -1.0]),
+        Just([1.0, 0.0, 0.0]),
+    ]
+}
+
+/// An independent count of the solutions of a two-angle system, for checking that a
+/// subproblem finds them all: for `n` grid angles `θ`, `branches(θ)` gives the remaining
+/// condition's signed residual on each of the (at most two) branches that solve the first
+/// condition, or `None` where they do not exist. Roots are sign changes along a branch
+/// between neighbouring angles, and between the two branches where they end (they join
+/// there). Two roots within one grid step cancel: callers skip such instances.
+pub fn count_roots_on_two_branches(n: usize, branches: impl Fn(f64) -> [Option<f64>; 2]) -> usize {
+    let values: Vec<_> = (0..n)
+        .map(|i| branches(std::f64::consts::TAU * i as f64 / n as f64))
+        .collect();
+    let opposite =
+        |x: Option<f64>, y: Option<f64>| matches!((x, y), (Some(x), Some(y)) if x * y < 0.0);
+    let mut count = 0;
+    for i in 0..n {
+        let j = (i + 1) % n;
+        count += (0..2)
+            .filter(|&b| opposite(values[i][b], values[j][b]))
+            .count();
+        let (here, next) = (values[i][0].is_some(), values[j][0].is_some());
+        if here != next {
+            let end = if here { i } else { j };
+            count += usize::from(opposite(values[end][0], values[end][1]));
+        }
+    }
+    count
 }
