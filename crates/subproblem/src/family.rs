@@ -84,6 +84,12 @@ pub enum Family {
         /// What the first three axes have.
         shoulder: Shoulder,
     },
+    /// Axes 2, 3, 4 are parallel and the others general: subproblem 6 for `(θ₁, θ₅)`, then as
+    /// [`Family::ThreeParallel`]. Up to 8 branches.
+    ThreeParallelGeneral {
+        /// Solved on the reversed chain: axes 3–5 parallel.
+        reversed: bool,
+    },
     /// Axes 2, 3, 4 are parallel and axes 5 and 6 meet (the Universal Robots layout):
     /// subproblems 4 (θ₁, θ₅), 1 (θ₆, θ₂+θ₃+θ₄), 3 and 1 (the planar θ₃, θ₂). Up to 8
     /// branches.
@@ -94,8 +100,9 @@ pub enum Family {
 }
 
 impl Family {
-    /// The family of an arm: the forward direction is tried first, within it a spherical
-    /// wrist, then three parallel axes; then the same on the reversed chain.
+    /// The family of an arm: the families of subproblems 1–4 first (forward direction, then
+    /// reversed; within one a spherical wrist, then three parallel axes), then those that
+    /// need subproblem 5 or 6.
     ///
     /// # Errors
     /// [`NotDecomposable::CoincidentAxes`] if two consecutive axes lie on one line,
@@ -130,7 +137,9 @@ impl Family {
     #[must_use]
     pub fn is_reversed(self) -> bool {
         match self {
-            Self::SphericalWrist { reversed, .. } | Self::ThreeParallel { reversed } => reversed,
+            Self::SphericalWrist { reversed, .. }
+            | Self::ThreeParallel { reversed }
+            | Self::ThreeParallelGeneral { reversed } => reversed,
         }
     }
 
@@ -174,6 +183,13 @@ impl fmt::Display for Family {
                         let rest = if reversed { "4–6" } else { "1–3" };
                         write!(f, "axes {rest} general")
                     }
+                }
+            }
+            Self::ThreeParallelGeneral { reversed } => {
+                if reversed {
+                    write!(f, "axes 3 ∥ 4 ∥ 5, the others general")
+                } else {
+                    write!(f, "axes 2 ∥ 3 ∥ 4, the others general")
                 }
             }
             Self::ThreeParallel { reversed } => {
@@ -239,8 +255,10 @@ impl Relations<'_> {
     }
 
     /// The family of this direction, with the kinematics prepared for its solver (the
-    /// points of meeting axes moved to where they meet).
-    fn family(&self, reversed: bool) -> Option<(Family, Kinematics)> {
+    /// points of meeting axes moved to where they meet). `general` admits the families
+    /// that need subproblems 5 or 6 (a quartic each), tried only after the others failed
+    /// in both directions.
+    fn family(&self, reversed: bool, general: bool) -> Option<(Family, Kinematics)> {
         let mut k = *self.k;
         if let Some(centre) = self.meeting_point(&[3, 4, 5]) {
             let shoulder = if !self.parallel(0, 1) && self.parallel(1, 2) {
@@ -253,7 +271,7 @@ impl Relations<'_> {
                 k.points[1] = x;
                 k.points[2] = x;
                 Shoulder::Intersecting { first: 1 }
-            } else if !self.parallel(0, 1) && !self.parallel(1, 2) {
+            } else if general && !self.parallel(0, 1) && !self.parallel(1, 2) {
                 Shoulder::General
             } else {
                 return None;
@@ -266,10 +284,14 @@ impl Relations<'_> {
             && !self.parallel(0, 1)
             && !self.parallel(1, 4)
         {
-            let x = self.meeting_point(&[4, 5])?;
-            k.points[4] = x;
-            k.points[5] = x;
-            return Some((Family::ThreeParallel { reversed }, k));
+            if let Some(x) = self.meeting_point(&[4, 5]) {
+                k.points[4] = x;
+                k.points[5] = x;
+                return Some((Family::ThreeParallel { reversed }, k));
+            }
+            if general && !self.parallel(4, 5) {
+                return Some((Family::ThreeParallelGeneral { reversed }, k));
+            }
         }
         None
     }
@@ -328,16 +350,18 @@ pub(crate) fn detect(
             second: i + 2,
         });
     }
-    if let Some(found) = forward.family(false) {
-        return Ok(found);
-    }
     let reversed_k = k.reversed();
     let backward = Relations {
         k: &reversed_k,
         ..forward
     };
-    backward
-        .family(true)
+    [false, true]
+        .into_iter()
+        .find_map(|general| {
+            forward
+                .family(false, general)
+                .or_else(|| backward.family(true, general))
+        })
         .ok_or_else(|| NotDecomposable::NoFamily {
             why: forward.describe(),
         })

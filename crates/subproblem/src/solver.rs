@@ -235,7 +235,20 @@ impl GenericSolver {
                 );
             }
             Family::ThreeParallel { .. } => {
-                three_parallel::solve(&self.kinematics, &target, &seed_here, &mut candidates);
+                three_parallel::solve_meeting_wrist(
+                    &self.kinematics,
+                    &target,
+                    &seed_here,
+                    &mut candidates,
+                );
+            }
+            Family::ThreeParallelGeneral { .. } => {
+                three_parallel::solve_general(
+                    &self.kinematics,
+                    &target,
+                    &seed_here,
+                    &mut candidates,
+                );
             }
         }
         for raw in candidates.as_slice() {

@@ -36,6 +36,10 @@ enum Layout {
     ShoulderGeneral,
     /// Axes 3 ∥ 4 ∥ 5 (`α₃, α₄ ∈ {0, π}`), axes 1 ∩ 2 (`a₁ = 0`).
     ThreeParallelReversed,
+    /// Axes 2 ∥ 3 ∥ 4, the others general.
+    ThreeParallelGeneral,
+    /// Axes 3 ∥ 4 ∥ 5, the others general.
+    ThreeParallelGeneralReversed,
 }
 
 impl Layout {
@@ -52,6 +56,8 @@ impl Layout {
             Self::ShoulderIntersecting45 => wrist(true, Shoulder::Intersecting { first: 1 }),
             Self::ShoulderGeneral => wrist(true, Shoulder::General),
             Self::ThreeParallelReversed => Family::ThreeParallel { reversed: true },
+            Self::ThreeParallelGeneral => Family::ThreeParallelGeneral { reversed: false },
+            Self::ThreeParallelGeneralReversed => Family::ThreeParallelGeneral { reversed: true },
         }
     }
 
@@ -105,11 +111,19 @@ impl Layout {
                 rows[3].alpha = parallel(flip[1]);
                 rows[0].a = 0.0;
             }
+            Self::ThreeParallelGeneral => {
+                rows[1].alpha = parallel(flip[0]);
+                rows[2].alpha = parallel(flip[1]);
+            }
+            Self::ThreeParallelGeneralReversed => {
+                rows[2].alpha = parallel(flip[0]);
+                rows[3].alpha = parallel(flip[1]);
+            }
         }
     }
 }
 
-const LAYOUTS: [Layout; 10] = [
+const LAYOUTS: [Layout; 12] = [
     Layout::WristParallel23,
     Layout::WristIntersecting12,
     Layout::WristIntersecting23,
@@ -120,6 +134,8 @@ const LAYOUTS: [Layout; 10] = [
     Layout::ShoulderIntersecting45,
     Layout::ShoulderGeneral,
     Layout::ThreeParallelReversed,
+    Layout::ThreeParallelGeneral,
+    Layout::ThreeParallelGeneralReversed,
 ];
 
 /// A length of either sign, away from zero (a free parameter near zero would make a
@@ -227,6 +243,16 @@ proptest! {
     }
 
     #[test]
+    fn three_parallel_axes_the_others_general(chain in arm(Layout::ThreeParallelGeneral), q in joints()) {
+        check_layout(Layout::ThreeParallelGeneral, &chain, &q)?;
+    }
+
+    #[test]
+    fn three_parallel_axes_the_others_general_reversed(chain in arm(Layout::ThreeParallelGeneralReversed), q in joints()) {
+        check_layout(Layout::ThreeParallelGeneralReversed, &chain, &q)?;
+    }
+
+    #[test]
     fn three_parallel_axes_reversed(chain in arm(Layout::ThreeParallelReversed), q in joints()) {
         check_layout(Layout::ThreeParallelReversed, &chain, &q)?;
     }
@@ -248,6 +274,8 @@ fn every_layout_is_named_in_the_chains_own_joint_numbers() {
             "spherical shoulder (axes 1–3 meet at a point), joints 4 ∩ 5",
             "spherical shoulder (axes 1–3 meet at a point), axes 4–6 general",
             "axes 3 ∥ 4 ∥ 5, axes 1 ∩ 2",
+            "axes 2 ∥ 3 ∥ 4, the others general",
+            "axes 3 ∥ 4 ∥ 5, the others general",
         ]
     );
 }
