@@ -11,6 +11,10 @@ use crate::kinematics::FAMILY_DOF;
 /// The residual a returned solution must reach.
 pub const RESIDUAL_TOLERANCE: f64 = 1e-12;
 
+/// Residual below which a branch needs no polish (a hundredth of the promise: an exact
+/// family's closed form lands at rounding, a few 1e-16, and is accepted after one FK).
+const GOOD_ENOUGH: f64 = 1e-14;
+
 /// Residual below which polishing stops: rounding of the forward kinematics itself.
 const ROUNDING: f64 = 1e-15;
 
@@ -99,9 +103,18 @@ fn damped_step(jacobian: &[[f64; 6]; FAMILY_DOF], error: &[f64; 6]) -> [f64; FAM
 }
 
 /// Polishes `q` towards `target` on `chain` and returns the final residual (`f64::INFINITY`
-/// if the chain rejects the values, e.g. NaN). Stops at rounding, after [`MAX_STEPS`], or
-/// when a step no longer helps, keeping the best values seen.
+/// if the chain rejects the values, e.g. NaN). Leaves a branch within [`GOOD_ENOUGH`] as it
+/// is; otherwise stops at rounding, after [`MAX_STEPS`], or when a step no longer helps,
+/// keeping the best values seen.
 pub(crate) fn polish(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; FAMILY_DOF]) -> f64 {
+    // The tip pose alone is several times cheaper than the pose with the Jacobian.
+    let Ok(pose) = chain.fk(q) else {
+        return f64::INFINITY;
+    };
+    let (angle, distance) = pose.distance(*target);
+    if angle.max(distance) <= GOOD_ENOUGH {
+        return angle.max(distance);
+    }
     let mut jacobian = [[0.0; 6]; FAMILY_DOF];
     let Some((mut best, mut error)) = error_and_jacobian(chain, target, q, &mut jacobian) else {
         return f64::INFINITY;

@@ -25,6 +25,10 @@ const SAME_BRANCH: f64 = 1e-6;
 /// `a` in `(−π, π]`.
 fn wrap(a: f64) -> f64 {
     use core::f64::consts::{PI, TAU};
+    // Subproblem angles come from atan2, already in range: skip the division and round.
+    if a > -PI && a <= PI {
+        return a;
+    }
     let w = a - TAU * (a / TAU).round();
     if w <= -PI { w + TAU } else { w }
 }
