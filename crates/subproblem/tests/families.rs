@@ -156,6 +156,13 @@ fn joints() -> impl Strategy<Value = [f64; 6]> {
 /// A random arm of `layout`: DH rows, then a random tool (rotation about a random axis and
 /// a translation).
 fn arm(layout: Layout) -> impl Strategy<Value = Chain> {
+    nearly(layout, 0.0)
+}
+
+/// [`arm`] with every DH parameter moved by up to `miss` (radians or metres): within the
+/// detection tolerance for `miss` well below 1e-8, so the closed form misses by about
+/// `miss` and the polish on the chain has to close the gap.
+fn nearly(layout: Layout, miss: f64) -> impl Strategy<Value = Chain> {
     (
         prop::array::uniform6(length()),
         prop::array::uniform6(length()),
@@ -164,13 +171,19 @@ fn arm(layout: Layout) -> impl Strategy<Value = Chain> {
         prop::array::uniform3(-1.0..1.0f64),
         -PI..PI,
         prop::array::uniform3(-0.2..0.2f64),
+        prop::array::uniform18(-1.0..1.0f64),
     )
         .prop_filter_map(
             "tool axis too short",
-            move |(d, a, alpha, flip, axis, angle, t)| {
+            move |(d, a, alpha, flip, axis, angle, t, jitter)| {
                 let mut rows: [DhJoint; 6] =
                     std::array::from_fn(|i| DhJoint::revolute(d[i], a[i], alpha[i], 0.0));
                 layout.pin(&mut rows, flip);
+                for (row, j) in rows.iter_mut().zip(jitter.chunks(3)) {
+                    row.d += miss * j[0];
+                    row.a += miss * j[1];
+                    row.alpha += miss * j[2];
+                }
                 let n = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
                 if n < 0.1 {
                     return None;
@@ -187,10 +200,20 @@ fn arm(layout: Layout) -> impl Strategy<Value = Chain> {
 }
 
 fn check_layout(layout: Layout, chain: &Chain, q: &[f64; 6]) -> Result<(), TestCaseError> {
+    check_layout_with(layout, chain, q, 1e-8)
+}
+
+/// The round trip, the generating joints found within `found_within`.
+fn check_layout_with(
+    layout: Layout,
+    chain: &Chain,
+    q: &[f64; 6],
+    found_within: f64,
+) -> Result<(), TestCaseError> {
     let solver =
         GenericSolver::from_chain(chain).map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert_eq!(solver.family(), layout.expected());
-    common::round_trip(chain, &solver, q).map_err(TestCaseError::fail)?;
+    common::round_trip_within(chain, &solver, q, found_within).map_err(TestCaseError::fail)?;
     Ok(())
 }
 
@@ -278,6 +301,21 @@ fn every_layout_is_named_in_the_chains_own_joint_numbers() {
             "axes 3 ∥ 4 ∥ 5, the others general",
         ]
     );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// Arms that miss their family by 1e-10 (rounded published tables, URDF angles to nine
+    /// decimals) are still detected, and the polish on the true chain brings every branch
+    /// to 1e-12.
+    #[test]
+    fn arms_within_the_detection_tolerance_are_polished_to_the_residual(
+        (layout, chain) in (0..LAYOUTS.len()).prop_flat_map(|i| (Just(LAYOUTS[i]), nearly(LAYOUTS[i], 1e-10))),
+        q in joints(),
+    ) {
+        check_layout_with(layout, &chain, &q, 1e-8)?;
+    }
 }
 
 proptest! {

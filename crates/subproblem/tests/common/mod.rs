@@ -42,6 +42,16 @@ pub fn ur_model(name: &str) -> Chain {
 /// not taken from the solver); no two solutions the same; `q` among them (mod 2π).
 /// Returns the number of solutions, or what failed.
 pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result<usize, String> {
+    round_trip_within(chain, solver, q, 1e-8)
+}
+
+/// [`round_trip`] with the generating joints found within `found_within` (radians).
+pub fn round_trip_within(
+    chain: &Chain,
+    solver: &GenericSolver,
+    q: &[f64; 6],
+    found_within: f64,
+) -> Result<usize, String> {
     let pose = chain.fk(q).map_err(|e| e.to_string())?;
     let found = solver.solve(&pose);
     if found.is_empty() {
@@ -69,7 +79,7 @@ pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result
         }
     }
     let nearest = nearest_gap(found.iter().map(|s| &s.q), q);
-    if nearest > 1e-8 {
+    if nearest > found_within {
         return Err(format!(
             "generating joints {q:?} not found (nearest at {nearest:e}) among {:?}",
             found.as_slice()
