@@ -66,7 +66,7 @@ pub(crate) struct Few<T: Copy, const N: usize> {
 }
 
 impl<T: Copy, const N: usize> Few<T, N> {
-    fn none() -> Self
+    pub(crate) fn none() -> Self
     where
         T: Default,
     {
@@ -76,10 +76,22 @@ impl<T: Copy, const N: usize> Few<T, N> {
         }
     }
 
-    fn one(value: T) -> Self {
+    pub(crate) fn one(value: T) -> Self {
         Self {
             values: [value; N],
             len: 1,
+        }
+    }
+
+    /// `first`, then `second` unless the list holds only one.
+    pub(crate) fn two(first: T, second: T) -> Self {
+        let mut values = [first; N];
+        if let Some(slot) = values.get_mut(1) {
+            *slot = second;
+        }
+        Self {
+            values,
+            len: N.min(2),
         }
     }
 

@@ -15,11 +15,11 @@
 //! Two shoulders (up to four `(q₁, q₅)` from subproblem 6), two wrists, two elbows: up to 8
 //! branches.
 
-use crate::candidates::{Candidates, Target, angles_or_seed};
+use crate::candidates::{Candidates, Few, Target, angles_or_seed};
 use crate::kinematics::{FAMILY_DOF, Kinematics};
 use crate::sp::{sp1, sp3, sp4, sp6};
 use crate::vector::{
-    add, dot, mul_mm, mul_mtm, mul_mtv, mul_mv, neg, norm, rotation, sub, transpose,
+    V3, add, cross, dot, mul_mm, mul_mtm, mul_mtv, mul_mv, neg, norm, rotation, sub, transpose,
 };
 
 /// Every branch of an arm with axes 2 ∥ 3 ∥ 4 and 5 ∩ 6 (points 5 and 6 at the meeting
@@ -36,11 +36,44 @@ pub(crate) fn solve_meeting_wrist(
     let x = target.point_before_wrist(k, x0);
     let d1 = dot(h2, sub(x0, o1));
     for &q1 in angles_or_seed(sp4(h2, sub(x, o1), neg(h1), d1), seed[0]).as_slice() {
-        let d5 = dot(h2, mul_mtv(&rotation(h1, q1), mul_mv(&target.r06, h6)));
-        for &q5 in angles_or_seed(sp4(h2, h6, h5, d5), seed[4]).as_slice() {
+        // w = R₀₆ᵀ R₁ h₂ = R₆ᵀ R₅ᵀ h₂: R₅ᵀ h₂ must make w's angle with h₆.
+        let w = mul_mtv(&target.r06, mul_mv(&rotation(h1, q1), h2));
+        for &q5 in cone_angles(neg(h5), h2, h6, angle_between(w, h6)).as_slice() {
             finish(k, target, q1, q5, seed, out);
         }
     }
+}
+
+/// The angle between two unit vectors, accurate near 0 and π (where `acos` of the dot
+/// product loses half the digits).
+fn angle_between(a: V3, b: V3) -> f64 {
+    norm(cross(a, b)).atan2(dot(a, b))
+}
+
+/// The angles `θ` that turn the unit `a` about the unit `k` to make the angle `psi` with the
+/// unit `b` — subproblem 4 on unit vectors, written with half-angle sines (the haversine
+/// law: `hav ψ = hav(δ − ε) + sin δ sin ε hav(θ − θ₀)`, `δ`, `ε` the angles of `a`, `b`
+/// from `k`) so that the two roots near a tangency (a wrist about to align its axes) keep
+/// full precision, where the cosine form's `acos` near 1 keeps half. Out of reach, the one
+/// nearest angle (`θ₀` or `θ₀ + π`); empty if `a` or `b` lies along `k`.
+fn cone_angles(k: V3, a: V3, b: V3, psi: f64) -> Few<f64, 2> {
+    let (a_perp, b_perp) = (cross(k, cross(a, k)), cross(k, cross(b, k)));
+    let (sin_d, sin_e) = (norm(a_perp), norm(b_perp));
+    if sin_d <= 1e-12 || sin_e <= 1e-12 {
+        return Few::none();
+    }
+    let (delta, epsilon) = (sin_d.atan2(dot(a, k)), sin_e.atan2(dot(b, k)));
+    let theta0 = dot(k, cross(a_perp, b_perp)).atan2(dot(a_perp, b_perp));
+    let hav = |x: f64| (0.5 * x).sin().powi(2);
+    let h = (hav(psi) - hav(delta - epsilon)) / (sin_d * sin_e);
+    if h <= 0.0 {
+        return Few::one(theta0);
+    }
+    if h >= 1.0 {
+        return Few::one(theta0 + core::f64::consts::PI);
+    }
+    let spread = 2.0 * h.sqrt().asin();
+    Few::two(theta0 + spread, theta0 - spread)
 }
 
 /// Every branch of an arm with axes 2 ∥ 3 ∥ 4 and axes 5, 6 general for `target`, into

@@ -133,3 +133,29 @@ fn wrist_centre_on_axis_1_takes_the_seeds_joint_1() {
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
+
+/// Next to a wrist singularity (joint 5 between 1e-8 and 1e-7 from 0) the two wrist roots
+/// are that close; both are kept, so the generating branch is found. Which branch, not how
+/// precisely: joints 4 and 6 then move the pose only by q₅ times their change, so answers
+/// 1e-5 apart both reproduce it to 1e-12; the other wrist differs by π in them. Closer
+/// still, below 1e-8, branches can be lost: not solved yet.
+#[test]
+fn nearly_singular_wrists_keep_their_branches() {
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(31);
+    for chain in [ur5(), offsetless_puma()] {
+        let solver = GenericSolver::from_chain(&chain).unwrap();
+        for _ in 0..300 {
+            let mut q: [f64; 6] = std::array::from_fn(|_| rng.random_range(-3.1..3.1));
+            q[4] = rng.random_range(1e-8..1e-7) * if rng.random::<bool>() { 1.0 } else { -1.0 };
+            let pose = chain.fk(&q).unwrap();
+            let out = solver.solve(&pose);
+            let nearest = common::nearest_gap(out.iter().map(|s| &s.q), &q);
+            assert!(
+                nearest < 1e-3,
+                "{q:?}: nearest {nearest:e} in {:?}",
+                out.as_slice()
+            );
+        }
+    }
+}
