@@ -108,12 +108,9 @@ fn damped_step(jacobian: &[[f64; 6]; FAMILY_DOF], error: &[f64; 6]) -> [f64; FAM
 /// keeping the best values seen.
 pub(crate) fn polish(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; FAMILY_DOF]) -> f64 {
     // The tip pose alone is several times cheaper than the pose with the Jacobian.
-    let Ok(pose) = chain.fk(q) else {
-        return f64::INFINITY;
-    };
-    let (angle, distance) = pose.distance(*target);
-    if angle.max(distance) <= GOOD_ENOUGH {
-        return angle.max(distance);
+    let first = fk_residual(chain, target, q);
+    if first <= GOOD_ENOUGH {
+        return first;
     }
     let mut jacobian = [[0.0; 6]; FAMILY_DOF];
     let Some((mut best, mut error)) = error_and_jacobian(chain, target, q, &mut jacobian) else {
@@ -137,5 +134,15 @@ pub(crate) fn polish(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; F
             _ => break,
         }
     }
-    best
+    // The Jacobian's pass and `Chain::fk` reach the tip by different products, which can
+    // differ in the last digits; the residual reported is the forward kinematics'.
+    fk_residual(chain, target, q)
+}
+
+/// The residual of `q` on `chain.fk` (infinite if the chain rejects `q`).
+fn fk_residual(chain: &Chain, target: &UnitDualQuaternion, q: &[f64; FAMILY_DOF]) -> f64 {
+    chain.fk(q).map_or(f64::INFINITY, |pose| {
+        let (angle, distance) = pose.distance(*target);
+        angle.max(distance)
+    })
 }
