@@ -126,6 +126,7 @@ fn roots_of_degree(c: &[f64; 5], n: usize, tolerance: f64, roots: &mut Roots) {
         1 => {
             roots.push(-c[0] / c[1]);
         }
+        2 => quadratic_roots(c, tolerance, roots),
         _ => {
             let mut derivative = [0.0; 5];
             for i in 0..n {
@@ -133,9 +134,8 @@ fn roots_of_degree(c: &[f64; 5], n: usize, tolerance: f64, roots: &mut Roots) {
             }
             let mut critical = Roots::new();
             roots_of_degree(&derivative, n - 1, tolerance, &mut critical);
-            // Every real root lies strictly inside (−bound, bound) (Cauchy's bound); the
-            // points are the bounds and the critical points between them.
-            let bound = 1.0 + (0..n).map(|i| (c[i] / c[n]).abs()).fold(0.0, f64::max);
+            // The points are the bounds and the critical points between them.
+            let bound = root_bound(c, n);
             let mut points = [0.0; 5];
             let mut values = [0.0; 5];
             let mut sizes = [0.0; 5];
@@ -165,19 +165,71 @@ fn roots_of_degree(c: &[f64; 5], n: usize, tolerance: f64, roots: &mut Roots) {
                     roots.push(points[i]);
                 }
                 if i + 1 < count && values[i] * values[i + 1] < 0.0 {
-                    roots.push(bracketed_root(c, n, points[i], values[i], points[i + 1]));
+                    let (lo, hi) = ((points[i], values[i]), (points[i + 1], values[i + 1]));
+                    roots.push(bracketed_root(c, n, lo, hi));
                 }
             }
         }
     }
 }
 
-/// The one root of `c` (degree `n`) in `(lo, hi)`, where `c` is monotone and `c(lo)`
-/// (`lo_value`) and `c(hi)` differ in sign: Newton steps, replaced by bisection whenever one
-/// would leave the bracket, until the bracket cannot shrink.
-fn bracketed_root(c: &[f64; 5], n: usize, mut lo: f64, lo_value: f64, mut hi: f64) -> f64 {
-    let lo_negative = lo_value < 0.0;
-    let mut x = 0.5 * (lo + hi);
+/// The roots of the quadratic `c` (`c[2] ≠ 0`) in closed form, by the same rules as the
+/// higher degrees: its extremum is a root when it touches zero within the tolerances.
+fn quadratic_roots(c: &[f64; 5], tolerance: f64, roots: &mut Roots) {
+    let (a, b) = (c[2], c[1]);
+    let vertex = -b / (2.0 * a);
+    let (value, size) = evaluate(c, 2, vertex);
+    // Far out the quadratic has the sign of a: the vertex stays on that side or crosses.
+    let crosses = value * a < 0.0;
+    let limit = if crosses {
+        DOUBLE_ROOT_TOLERANCE
+    } else {
+        tolerance.max(DOUBLE_ROOT_TOLERANCE)
+    };
+    if value.abs() <= limit * size {
+        roots.push(vertex);
+    } else if crosses {
+        // The larger-magnitude root without cancellation, the other from the product c/a.
+        let q = -0.5 * (b + b.signum() * (b * b - 4.0 * a * c[0]).sqrt());
+        let (r1, r2) = (q / a, c[0] / q);
+        roots.push(r1.min(r2));
+        roots.push(r1.max(r2));
+    }
+}
+
+/// A bound beyond which `c` (degree `n ≥ 1`) has no root: Fujiwara's,
+/// `2 max(|c[n−1]/c[n]|, |c[n−2]/c[n]|^½, …, |c[0]/(2 c[n])|^(1/n))`, a little enlarged so
+/// that the polynomial is nonzero at it.
+fn root_bound(c: &[f64; 5], n: usize) -> f64 {
+    let mut bound = 0.0_f64;
+    for i in 1..=n {
+        let mut ratio = (c[n - i] / c[n]).abs();
+        if i == n {
+            ratio *= 0.5;
+        }
+        let root = match i {
+            1 => ratio,
+            2 => ratio.sqrt(),
+            3 => ratio.cbrt(),
+            _ => ratio.sqrt().sqrt(),
+        };
+        bound = bound.max(root);
+    }
+    2.0 * bound * (1.0 + 1e-6) + f64::MIN_POSITIVE
+}
+
+/// The one root of `c` (degree `n`) between `lo` and `hi` (each an abscissa and the value
+/// there, of opposite signs), where `c` is monotone: Newton steps from the secant's crossing,
+/// replaced by bisection whenever one would leave the bracket, until it cannot shrink.
+fn bracketed_root(c: &[f64; 5], n: usize, lo: (f64, f64), hi: (f64, f64)) -> f64 {
+    let lo_negative = lo.1 < 0.0;
+    let secant = lo.0 - lo.1 * (hi.0 - lo.0) / (hi.1 - lo.1);
+    let (mut lo, mut hi) = (lo.0, hi.0);
+    let mut x = if secant > lo && secant < hi {
+        secant
+    } else {
+        0.5 * (lo + hi)
+    };
     for _ in 0..200 {
         let (value, slope) = evaluate_with_slope(c, n, x);
         if value == 0.0 {
