@@ -37,6 +37,51 @@ const SAME_ANGLE: f64 = 1e-9;
 /// Newton steps that polish a solution on the two equations themselves.
 const POLISH_STEPS: usize = 4;
 
+/// A candidate meeting left within this fraction of the instance's size needs no polish
+/// (the quartic's roots are usually this accurate already).
+const POLISHED: f64 = 1e-15;
+
+/// The unit vectors at the multiples of π/4, where the half-angle's pole may go.
+const EIGHTHS: [Vec2; 8] = {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    [
+        [1.0, 0.0],
+        [h, h],
+        [0.0, 1.0],
+        [-h, h],
+        [-1.0, 0.0],
+        [-h, -h],
+        [0.0, -1.0],
+        [h, -h],
+    ]
+};
+
+/// Where two ellipses meet: the two angles, and their cosines and sines (which the callers
+/// use to rotate without evaluating them again).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Crossing {
+    /// `[θa, θb]`, each in `[−π, π]`.
+    pub angles: [f64; 2],
+    /// `[cos θ, sin θ]` of each.
+    pub units: [Vec2; 2],
+}
+
+impl Crossing {
+    fn new(angles: [f64; 2]) -> Self {
+        Self {
+            angles,
+            units: [unit(angles[0]), unit(angles[1])],
+        }
+    }
+
+    fn swapped(self) -> Self {
+        Self {
+            angles: [self.angles[1], self.angles[0]],
+            units: [self.units[1], self.units[0]],
+        }
+    }
+}
+
 fn unit(theta: f64) -> Vec2 {
     let (s, c) = theta.sin_cos();
     [c, s]
@@ -68,20 +113,21 @@ fn roundness(m: &Mat2) -> f64 {
 }
 
 impl AngleEllipse {
-    fn at(&self, theta: f64) -> Vec2 {
-        let p = apply(&self.m, unit(theta));
+    /// The point at the angle whose cosine and sine are `u`.
+    fn at(&self, u: Vec2) -> Vec2 {
+        let p = apply(&self.m, u);
         [self.centre[0] + p[0], self.centre[1] + p[1]]
     }
 }
 
 /// `a(θa) − b(θb)`.
-fn mismatch(a: &AngleEllipse, b: &AngleEllipse, pair: [f64; 2]) -> Vec2 {
-    let (pa, pb) = (a.at(pair[0]), b.at(pair[1]));
+fn mismatch(a: &AngleEllipse, b: &AngleEllipse, x: &Crossing) -> Vec2 {
+    let (pa, pb) = (a.at(x.units[0]), b.at(x.units[1]));
     [pa[0] - pb[0], pa[1] - pb[1]]
 }
 
 /// The angle pairs where `a` and `b` meet (at most four), each polished by Newton steps on
-/// the equations and in `(−π, π]`; `size` is the instance's length scale (for the checks of
+/// the equations and in `[−π, π]`; `size` is the instance's length scale (for the checks of
 /// degeneracy). Candidates are returned as found: the callers keep those that satisfy their
 /// own equation.
 ///
@@ -92,7 +138,7 @@ pub(crate) fn intersect(
     a: &AngleEllipse,
     b: &AngleEllipse,
     size: f64,
-) -> Result<Solutions<[f64; 2], 4>, SubproblemError> {
+) -> Result<Solutions<Crossing, 4>, SubproblemError> {
     let negligible = |m: &Mat2| frobenius2(m).sqrt() <= DEGENERACY_TOLERANCE * size;
     if negligible(&a.m) || negligible(&b.m) {
         return Err(SubproblemError::Degenerate {
@@ -106,19 +152,20 @@ pub(crate) fn intersect(
     } else if rb >= ra {
         on_inverted(a, b, &mut found)?;
     } else {
-        let mut swapped = Solutions::<[f64; 2], 4>::new();
+        let mut swapped = Solutions::<Crossing, 4>::new();
         on_inverted(b, a, &mut swapped)?;
-        for &[tb, ta] in swapped.iter() {
-            found.push([ta, tb]);
+        for &x in swapped.iter() {
+            found.push(x.swapped());
         }
     }
-    let mut polished = Solutions::<[f64; 2], 4>::new();
-    for &pair in found.iter() {
-        let pair = polish(a, b, pair);
+    let mut polished = Solutions::<Crossing, 4>::new();
+    for &x in found.iter() {
+        let x = polish(a, b, x, size);
         // Two roots of a nearly double pair may polish to one solution.
-        let same = |q: &[f64; 2]| (0..2).all(|i| (wrap(q[i] - pair[i])).abs() <= SAME_ANGLE);
+        let same =
+            |q: &Crossing| (0..2).all(|i| wrap(q.angles[i] - x.angles[i]).abs() <= SAME_ANGLE);
         if !polished.iter().any(same) {
-            polished.push(pair);
+            polished.push(x);
         }
     }
     Ok(polished)
@@ -130,7 +177,7 @@ pub(crate) fn intersect(
 fn on_inverted(
     a: &AngleEllipse,
     b: &AngleEllipse,
-    found: &mut Solutions<[f64; 2], 4>,
+    found: &mut Solutions<Crossing, 4>,
 ) -> Result<(), SubproblemError> {
     let d = det(&b.m);
     let inv = [
@@ -149,20 +196,19 @@ fn on_inverted(
         ],
     ];
     let g = apply(&inv, [a.centre[0] - b.centre[0], a.centre[1] - b.centre[1]]);
-    let f = |theta: f64| {
-        let v = apply(&n, unit(theta));
-        (v[0] + g[0]).powi(2) + (v[1] + g[1]).powi(2) - 1.0
+    let f = |u: &Vec2| {
+        let v = apply(&n, *u);
+        ((v[0] + g[0]).powi(2) + (v[1] + g[1]).powi(2) - 1.0).abs()
     };
     // θa = φ + 2 atan t; t = ∞ (θa = φ + π) is where the quartic loses its degree, so put it
     // where f is far from zero: of eight angles (a trigonometric polynomial of degree two
-    // cannot be small at all of them), the one where |f| is largest.
-    let phi = (0..8)
-        .map(|i| i as f64 * std::f64::consts::FRAC_PI_4)
-        .max_by(|&x, &y| f(x).abs().total_cmp(&f(y).abs()))
-        .unwrap_or(0.0)
-        - std::f64::consts::PI;
+    // cannot be small at all of them), the one where |f| is largest. φ = that angle − π.
+    let pole = EIGHTHS
+        .iter()
+        .max_by(|x, y| f(x).total_cmp(&f(y)))
+        .unwrap_or(&EIGHTHS[0]);
+    let (cp, sp) = (-pole[0], -pole[1]);
     // In the frame turned by φ: f = uᵀ S u + 2 vᵀ u + r with S = n'ᵀ n', v = n'ᵀ g.
-    let (sp, cp) = phi.sin_cos();
     let n_turned = [
         [n[0][0] * cp + n[0][1] * sp, -n[0][0] * sp + n[0][1] * cp],
         [n[1][0] * cp + n[1][1] * sp, -n[1][0] * sp + n[1][1] * cp],
@@ -185,10 +231,20 @@ fn on_inverted(
         s11 - 2.0 * v1 + r,
     ];
     for &t in real_roots_within(quartic, NEAR_DOUBLE_ROOT)?.iter() {
-        let theta_a = phi + 2.0 * t.atan();
-        let ub = apply(&n, unit(theta_a));
-        let theta_b = (ub[1] + g[1]).atan2(ub[0] + g[0]);
-        found.push([wrap(theta_a), theta_b]);
+        // u(θa) = R(φ) [cos ψ, sin ψ] with the half-angle's rational forms: no trigonometry.
+        let w = 1.0 / (1.0 + t * t);
+        let (c, s) = ((1.0 - t * t) * w, 2.0 * t * w);
+        let ua = [cp * c - sp * s, sp * c + cp * s];
+        let v = apply(&n, ua);
+        let vb = [v[0] + g[0], v[1] + g[1]];
+        let len = vb[0].hypot(vb[1]);
+        if len == 0.0 {
+            continue; // θb undetermined at this root, which then is no crossing
+        }
+        found.push(Crossing {
+            angles: [ua[1].atan2(ua[0]), vb[1].atan2(vb[0])],
+            units: [ua, [vb[0] / len, vb[1] / len]],
+        });
     }
     Ok(())
 }
@@ -198,7 +254,7 @@ fn on_inverted(
 fn segments(
     a: &AngleEllipse,
     b: &AngleEllipse,
-    found: &mut Solutions<[f64; 2], 4>,
+    found: &mut Solutions<Crossing, 4>,
 ) -> Result<(), SubproblemError> {
     let (ua, row_a) = rank_one(&a.m);
     let (ub, row_b) = rank_one(&b.m);
@@ -219,7 +275,7 @@ fn segments(
     // the segment's end; the callers' check of their equations decides.
     for &x in ta.angles.iter() {
         for &y in tb.angles.iter() {
-            found.push([x, y]);
+            found.push(Crossing::new([x, y]));
         }
     }
     Ok(())
@@ -241,40 +297,46 @@ fn rank_one(m: &Mat2) -> (Vec2, Vec2) {
     (u, r)
 }
 
-/// Newton steps on `a(θa) − b(θb) = 0`, keeping the best pair seen.
-fn polish(a: &AngleEllipse, b: &AngleEllipse, start: [f64; 2]) -> [f64; 2] {
+/// Newton steps on `a(θa) − b(θb) = 0` unless `start` already meets to rounding, keeping
+/// the best crossing seen.
+fn polish(a: &AngleEllipse, b: &AngleEllipse, start: Crossing, size: f64) -> Crossing {
     let size2 = |v: Vec2| v[0] * v[0] + v[1] * v[1];
+    let good_enough = (POLISHED * size).powi(2);
     let mut best = start;
-    let mut best_error = size2(mismatch(a, b, start));
-    let mut pair = start;
+    let mut best_error = size2(mismatch(a, b, &start));
+    let mut x = start;
     for _ in 0..POLISH_STEPS {
-        if best_error == 0.0 {
+        if best_error <= good_enough {
             break;
         }
-        let e = mismatch(a, b, pair);
-        let (sa, ca) = pair[0].sin_cos();
-        let (sb, cb) = pair[1].sin_cos();
+        let e = mismatch(a, b, &x);
+        let ([ca, sa], [cb, sb]) = (x.units[0], x.units[1]);
         let ja = apply(&a.m, [-sa, ca]);
         let jb = apply(&b.m, [sb, -cb]);
         let d = ja[0] * jb[1] - jb[0] * ja[1];
         if d == 0.0 || !d.is_finite() {
             break;
         }
-        pair = [
-            pair[0] - (e[0] * jb[1] - jb[0] * e[1]) / d,
-            pair[1] - (ja[0] * e[1] - e[0] * ja[1]) / d,
-        ];
-        let error = size2(mismatch(a, b, pair));
-        if error < best_error {
-            best = pair;
-            best_error = error;
+        x = Crossing::new([
+            wrap(x.angles[0] - (e[0] * jb[1] - jb[0] * e[1]) / d),
+            wrap(x.angles[1] - (ja[0] * e[1] - e[0] * ja[1]) / d),
+        ]);
+        let error = size2(mismatch(a, b, &x));
+        if error >= best_error {
+            break;
         }
+        best = x;
+        best_error = error;
     }
-    [wrap(best[0]), wrap(best[1])]
+    best
 }
 
-/// `θ` as the same angle in `(−π, π]`.
-pub(crate) fn wrap(theta: f64) -> f64 {
-    let (s, c) = theta.sin_cos();
-    s.atan2(c)
+/// `θ` as the same angle in `[−π, π]`.
+fn wrap(theta: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    if theta.abs() <= PI {
+        theta
+    } else {
+        (theta + PI).rem_euclid(TAU) - PI
+    }
 }

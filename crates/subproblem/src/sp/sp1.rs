@@ -39,13 +39,18 @@ pub fn sp1(p1: Vec3, p2: Vec3, k: Vec3) -> Result<Solutions<f64, 1>, SubproblemE
 }
 
 /// The angle that turns `from`'s projection onto the plane ⊥ `k` to the direction of
-/// `to`'s, in `(−π, π]`; both projections must be nonzero (the checked callers ensure it).
+/// `to`'s, in `[−π, π]`; both projections must be nonzero (the checked callers ensure it).
 pub(crate) fn rotation_angle(from: Vec3, to: Vec3, k: Vec3) -> f64 {
+    let [cos_part, sin_part] = rotation_cos_sin(from, to, k);
+    sin_part.atan2(cos_part)
+}
+
+/// The cosine and sine of [`rotation_angle`]'s angle, times a positive factor (the product of
+/// the two projections' lengths).
+pub(crate) fn rotation_cos_sin(from: Vec3, to: Vec3, k: Vec3) -> [f64; 2] {
     // In the plane ⊥ k, `from`'s projection and k × from are an orthogonal pair of equal
     // length; `to`'s coordinates in that pair give the angle.
-    let sin_part = dot(cross(k, from), to);
-    let cos_part = dot(perpendicular(from, k), to);
-    sin_part.atan2(cos_part)
+    [dot(perpendicular(from, k), to), dot(cross(k, from), to)]
 }
 
 #[cfg(test)]

@@ -3,8 +3,8 @@
 use super::ellipse_intersection::{AngleEllipse, intersect};
 use super::error::{SubproblemError, finite, negligible, not_parallel, off_axis, unit_axis};
 use super::solutions::{EXACT_TOLERANCE, Solutions};
-use super::sp1::rotation_angle;
-use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate, scale, sub};
+use super::sp1::rotation_cos_sin;
+use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate_cos_sin, scale, sub};
 
 /// Subproblem 5: the angle triples `[θ1, θ2, θ3]` with
 /// `p0 + R(k1, θ1) p1 = R(k2, θ2) (p2 + R(k3, θ3) p3)`, for unit axes through the origin
@@ -69,9 +69,10 @@ pub fn sp5(
         size,
     )?;
     let mut s = Solutions::new();
-    for &[theta1, theta3] in pairs.iter() {
-        let x = add(p0, rotate(k1, theta1, p1));
-        let y = add(p2, rotate(k3, theta3, p3));
+    for crossing in pairs.iter() {
+        let ([theta1, theta3], [[c1, s1], [c3, s3]]) = (crossing.angles, crossing.units);
+        let x = add(p0, rotate_cos_sin(k1, c1, s1, p1));
+        let y = add(p2, rotate_cos_sin(k3, c3, s3, p3));
         if negligible(perpendicular(y, k2), size) {
             if norm(sub(x, y)) <= EXACT_TOLERANCE * size {
                 return Err(SubproblemError::Degenerate {
@@ -80,8 +81,10 @@ pub fn sp5(
             }
             continue; // y on the axis stays where it is, and x is elsewhere
         }
-        let theta2 = rotation_angle(y, x, k2);
-        if norm(sub(x, rotate(k2, theta2, y))) <= EXACT_TOLERANCE * size {
+        let [c2, s2] = rotation_cos_sin(y, x, k2);
+        let r = c2.hypot(s2);
+        let theta2 = s2.atan2(c2);
+        if norm(sub(x, rotate_cos_sin(k2, c2 / r, s2 / r, y))) <= EXACT_TOLERANCE * size {
             s.push([theta1, theta2, theta3]);
         }
     }
@@ -131,6 +134,7 @@ mod tests {
     use crate::sp::test_support::{
         Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
     };
+    use crate::sp::vector::rotate;
 
     /// A random instance closed by known angles, with its size and whether it is generic (the
     /// two conditions cross transversally at the generating angles, so the solution is

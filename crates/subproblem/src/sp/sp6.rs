@@ -4,7 +4,7 @@
 use super::ellipse_intersection::{AngleEllipse, intersect};
 use super::error::{SubproblemError, finite, finite_scalar, unit_axis};
 use super::solutions::{EXACT_TOLERANCE, Solutions};
-use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate};
+use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate_cos_sin};
 
 /// Subproblem 6: the angle pairs `[θ1, θ2]` with
 ///
@@ -79,13 +79,14 @@ pub fn sp6(
         ],
         m: [[-r1[0], -r1[1]], [-r3[0], -r3[1]]],
     };
-    let side = |i: usize, theta: f64| dot(h[i], rotate(k[i], theta, p[i]));
+    let side = |i: usize, [c, s]: [f64; 2]| dot(h[i], rotate_cos_sin(k[i], c, s, p[i]));
     let mut s = Solutions::new();
-    for &[theta1, theta2] in intersect(&first, &second, size)?.iter() {
-        let e1 = side(0, theta1) + side(1, theta2) - d1;
-        let e2 = side(2, theta1) + side(3, theta2) - d2;
+    for crossing in intersect(&first, &second, size)?.iter() {
+        let [u1, u2] = crossing.units;
+        let e1 = side(0, u1) + side(1, u2) - d1;
+        let e2 = side(2, u1) + side(3, u2) - d2;
         if e1.abs().max(e2.abs()) <= EXACT_TOLERANCE * size {
-            s.push([theta1, theta2]);
+            s.push(crossing.angles);
         }
     }
     Ok(s)
@@ -98,6 +99,7 @@ mod tests {
     use crate::sp::test_support::{
         Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
     };
+    use crate::sp::vector::rotate;
     use crate::sp::vector::scale;
 
     struct Instance {

@@ -36,7 +36,7 @@ pub(crate) fn solve_rotated_projection(h: Vec3, p: Vec3, k: Vec3, c: f64) -> Cos
     )
 }
 
-/// Solves `a cos θ + b sin θ = c` for `θ ∈ (−π, π]`; `(a, b)` must not be zero.
+/// Solves `a cos θ + b sin θ = c` for `θ ∈ [−π, π]`; `(a, b)` must not be zero.
 ///
 /// Writing `(cos θ, sin θ) = (c (a, b) ± √(n² − c²) (−b, a)) / n²` with `n² = a² + b²` keeps
 /// full accuracy near `|c| = n`, where an `acos` would lose half the digits.
