@@ -110,13 +110,34 @@ fn evaluate(c: &[f64; 5], n: usize, x: f64) -> (f64, f64) {
 }
 
 /// The value of `c` (degree `n`) and of its derivative at `x`.
-fn evaluate_with_slope(c: &[f64; 5], n: usize, x: f64) -> (f64, f64) {
-    let (mut value, mut slope) = (c[n], 0.0);
+fn evaluate_with_slope(c: &[f64; 5], n: usize, x: f64) -> (f64, f64, f64) {
+    let (mut value, mut slope, mut size) = (c[n], 0.0, c[n].abs());
     for i in (0..n).rev() {
         slope = slope * x + value;
         value = value * x + c[i];
+        size = size * x.abs() + c[i].abs();
     }
-    (value, slope)
+    (value, slope, size)
+}
+
+/// The second derivative of `c` (degree `n`) at `x`.
+fn curvature(c: &[f64; 5], n: usize, x: f64) -> f64 {
+    let mut value = 0.0;
+    for i in (2..=n).rev() {
+        value = value * x + (i * (i - 1)) as f64 * c[i];
+    }
+    value
+}
+
+/// A first guess at the root next to the critical point `x` (where `c` has the value `v`),
+/// on the side `direction` (±1): where the osculating parabola `v + c''(x)(t − x)²/2` vanishes.
+fn beside_critical_point(c: &[f64; 5], n: usize, x: f64, v: f64, direction: f64) -> f64 {
+    let offset2 = -2.0 * v / curvature(c, n, x);
+    if offset2 > 0.0 {
+        x + direction * offset2.sqrt()
+    } else {
+        f64::NAN
+    }
 }
 
 /// Appends the real roots of `c` (degree `n ≥ 0`, `c[n] ≠ 0`), increasing, to `roots`.
@@ -165,8 +186,18 @@ fn roots_of_degree(c: &[f64; 5], n: usize, tolerance: f64, roots: &mut Roots) {
                     roots.push(points[i]);
                 }
                 if i + 1 < count && values[i] * values[i + 1] < 0.0 {
+                    // Start beside the critical point nearer to zero (its parabola is the
+                    // better model of the root), or beside the only one.
+                    let left_is_better = i + 2 == count || values[i].abs() < values[i + 1].abs();
+                    let guess = if i > 0 && left_is_better {
+                        beside_critical_point(c, n, points[i], values[i], 1.0)
+                    } else if i + 2 < count {
+                        beside_critical_point(c, n, points[i + 1], values[i + 1], -1.0)
+                    } else {
+                        f64::NAN
+                    };
                     let (lo, hi) = ((points[i], values[i]), (points[i + 1], values[i + 1]));
-                    roots.push(bracketed_root(c, n, lo, hi));
+                    roots.push(bracketed_root(c, n, lo, hi, guess));
                 }
             }
         }
@@ -219,35 +250,50 @@ fn root_bound(c: &[f64; 5], n: usize) -> f64 {
 }
 
 /// The one root of `c` (degree `n`) between `lo` and `hi` (each an abscissa and the value
-/// there, of opposite signs), where `c` is monotone: Newton steps from the secant's crossing,
-/// replaced by bisection whenever one would leave the bracket, until it cannot shrink.
-fn bracketed_root(c: &[f64; 5], n: usize, lo: (f64, f64), hi: (f64, f64)) -> f64 {
-    let lo_negative = lo.1 < 0.0;
-    let secant = lo.0 - lo.1 * (hi.0 - lo.0) / (hi.1 - lo.1);
-    let (mut lo, mut hi) = (lo.0, hi.0);
-    let mut x = if secant > lo && secant < hi {
-        secant
-    } else {
-        0.5 * (lo + hi)
+/// there, of opposite signs), where `c` is monotone, from `guess` if it lies inside. Newton
+/// steps while they stay inside the bracket; otherwise a false-position step on the bracket,
+/// with the Illinois rule (an end kept twice has its value halved) so that it converges fast
+/// from either side. Stops when the value, a step or the bracket is down to rounding.
+fn bracketed_root(c: &[f64; 5], n: usize, lo: (f64, f64), hi: (f64, f64), guess: f64) -> f64 {
+    let ((mut a, mut fa), (mut b, mut fb)) = (lo, hi);
+    let false_position = |a: f64, fa: f64, b: f64, fb: f64| {
+        let x = a - fa * (b - a) / (fb - fa);
+        if x > a && x < b { x } else { 0.5 * (a + b) }
     };
+    let mut x = if guess > a && guess < b {
+        guess
+    } else {
+        false_position(a, fa, b, fb)
+    };
+    // Which end the last step replaced: −1 the left, +1 the right.
+    let mut last = 0;
     for _ in 0..200 {
-        let (value, slope) = evaluate_with_slope(c, n, x);
-        if value == 0.0 {
-            return x;
+        let (value, slope, size) = evaluate_with_slope(c, n, x);
+        if value.abs() <= 2.0 * n as f64 * f64::EPSILON * size {
+            return x; // zero to the rounding of its own evaluation
         }
-        if (value < 0.0) == lo_negative {
-            lo = x;
+        if (value < 0.0) == (fa < 0.0) {
+            (a, fa) = (x, value);
+            if last == -1 {
+                fb *= 0.5;
+            }
+            last = -1;
         } else {
-            hi = x;
+            (b, fb) = (x, value);
+            if last == 1 {
+                fa *= 0.5;
+            }
+            last = 1;
         }
         let newton = x - value / slope;
-        let next = if newton > lo && newton < hi {
+        let next = if newton > a && newton < b {
             newton
         } else {
-            0.5 * (lo + hi)
+            false_position(a, fa, b, fb)
         };
-        if next == x || next <= lo || next >= hi {
-            return x;
+        let rounding = 4.0 * f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
+        if (next - x).abs() <= rounding || b - a <= rounding {
+            return next;
         }
         x = next;
     }
