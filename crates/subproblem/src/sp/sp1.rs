@@ -2,7 +2,7 @@
 
 use super::error::{SubproblemError, finite, off_axis, unit_axis};
 use super::solutions::Solutions;
-use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate, sub};
+use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate_cos_sin, sub};
 
 /// Subproblem 1: the angle `θ` with `R(k, θ) p1 = p2`, for a unit axis `k` through the
 /// origin.
@@ -30,23 +30,20 @@ pub fn sp1(p1: Vec3, p2: Vec3, k: Vec3) -> Result<Solutions<f64, 1>, SubproblemE
     let size = norm(p1).max(norm(p2));
     off_axis(p1, k, size, "p1", "k")?;
     off_axis(p2, k, size, "p2", "k")?;
-    let theta = rotation_angle(p1, p2, k);
-    let error = norm(sub(rotate(k, theta, p1), p2));
+    let [c, s] = rotation_cos_sin(p1, p2, k);
+    let theta = s.atan2(c);
+    let r = c.hypot(s);
+    // r = ‖p1⊥‖ ‖p2⊥‖ > 0: both are off the axis (checked above).
+    let error = norm(sub(rotate_cos_sin(k, c / r, s / r, p1), p2));
     let mut s = Solutions::new();
     s.push(theta);
     s.settle_fit(error, size);
     Ok(s)
 }
 
-/// The angle that turns `from`'s projection onto the plane ⊥ `k` to the direction of
-/// `to`'s, in `[−π, π]`; both projections must be nonzero (the checked callers ensure it).
-pub(crate) fn rotation_angle(from: Vec3, to: Vec3, k: Vec3) -> f64 {
-    let [cos_part, sin_part] = rotation_cos_sin(from, to, k);
-    sin_part.atan2(cos_part)
-}
-
-/// The cosine and sine of [`rotation_angle`]'s angle, times a positive factor (the product of
-/// the two projections' lengths).
+/// The cosine and sine of the angle that turns `from`'s projection onto the plane ⊥ `k` to
+/// the direction of `to`'s, times a positive factor (the product of the two projections'
+/// lengths, which must be nonzero for the angle to be determined).
 pub(crate) fn rotation_cos_sin(from: Vec3, to: Vec3, k: Vec3) -> [f64; 2] {
     // In the plane ⊥ k, `from`'s projection and k × from are an orthogonal pair of equal
     // length; `to`'s coordinates in that pair give the angle.
@@ -57,6 +54,7 @@ pub(crate) fn rotation_cos_sin(from: Vec3, to: Vec3, k: Vec3) -> [f64; 2] {
 mod tests {
     use super::*;
     use crate::sp::test_support::{angle, angle_gap, best_nearby_or_on_grid, point, unit};
+    use crate::sp::vector::rotate;
     use proptest::prelude::*;
 
     proptest! {

@@ -3,9 +3,9 @@
 
 use super::error::{SubproblemError, finite, not_parallel, off_axis, unit_axis};
 use super::solutions::Solutions;
-use super::sp1::rotation_angle;
+use super::sp1::rotation_cos_sin;
 use super::trig_equation::solve_rotated_projection;
-use super::vector::{Vec3, dot, norm, rotate, scale, sub};
+use super::vector::{Vec3, dot, norm, rotate_cos_sin, scale, sub};
 
 /// Subproblem 2: the angle pairs `[θ1, θ2]` with `R(k1, θ1) p1 = R(k2, θ2) p2`, for unit
 /// axes `k1`, `k2` through the origin that are not parallel.
@@ -56,11 +56,18 @@ pub fn sp2(
     let roots = solve_rotated_projection(k2, u1, k1, dot(k2, u2));
     let mut s = Solutions::new();
     let mut worst = 0.0_f64;
-    for &theta1 in roots.angles.iter() {
-        let q = rotate(k1, theta1, p1);
-        let theta2 = rotation_angle(p2, q, k2);
-        worst = worst.max(norm(sub(q, rotate(k2, theta2, p2))));
-        s.push([theta1, theta2]);
+    for (&theta1, &[c1, s1]) in roots.angles.iter().zip(&roots.units) {
+        let q = rotate_cos_sin(k1, c1, s1, p1);
+        let [c2, s2] = rotation_cos_sin(p2, q, k2);
+        let r = c2.hypot(s2);
+        // q's projection ⊥ k2 vanishes only when q is on k2, which p2 (off k2) cannot reach.
+        let turned = if r > 0.0 {
+            rotate_cos_sin(k2, c2 / r, s2 / r, p2)
+        } else {
+            p2
+        };
+        worst = worst.max(norm(sub(q, turned)));
+        s.push([theta1, s2.atan2(c2)]);
     }
     s.settle_fit(worst, size);
     Ok(s)
@@ -70,7 +77,7 @@ pub fn sp2(
 mod tests {
     use super::*;
     use crate::sp::test_support::{Instances, angle, angle_gap, point, unit};
-    use crate::sp::vector::{cross, perpendicular};
+    use crate::sp::vector::{cross, perpendicular, rotate};
     use proptest::prelude::*;
 
     fn gap(a: Vec3, b: Vec3) -> f64 {

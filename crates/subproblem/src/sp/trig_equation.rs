@@ -9,6 +9,8 @@ use super::vector::{Vec3, cross, dot, perpendicular};
 pub(crate) struct CosSinRoots {
     /// Two roots (one when the discriminant is exactly zero), or the least-squares angle.
     pub angles: Solutions<f64, 2>,
+    /// `[cos θ, sin θ]` of each angle (for rotating without evaluating them again).
+    pub units: [[f64; 2]; 2],
     /// `false` when `|c| > hypot(a, b)`: `angles` then holds the one angle that brings the
     /// left side closest to `c`.
     pub has_roots: bool,
@@ -44,22 +46,29 @@ pub(crate) fn solve_cos_sin(a: f64, b: f64, c: f64) -> CosSinRoots {
     let n2 = a * a + b * b;
     let disc = n2 - c * c;
     let mut angles = Solutions::new();
+    let mut units = [[0.0; 2]; 2];
     if disc < 0.0 {
         // The left side ranges over [−n, n]; its end nearer c is at (a, b) or (−a, −b).
-        let s = c.signum();
-        angles.push((s * b).atan2(s * a));
+        let s = c.signum() / n2.sqrt();
+        units[0] = [s * a, s * b];
+        angles.push(units[0][1].atan2(units[0][0]));
         return CosSinRoots {
             angles,
+            units,
             has_roots: false,
         };
     }
+    // Both vectors have length n², so dividing by it gives the cosine and sine.
     let root = disc.sqrt();
-    angles.push((c * b + root * a).atan2(c * a - root * b));
+    units[0] = [(c * a - root * b) / n2, (c * b + root * a) / n2];
+    units[1] = [(c * a + root * b) / n2, (c * b - root * a) / n2];
+    angles.push(units[0][1].atan2(units[0][0]));
     if root > 0.0 {
-        angles.push((c * b - root * a).atan2(c * a + root * b));
+        angles.push(units[1][1].atan2(units[1][0]));
     }
     CosSinRoots {
         angles,
+        units,
         has_roots: true,
     }
 }
