@@ -132,7 +132,8 @@ mod tests {
     use super::*;
     use crate::sp::sp4;
     use crate::sp::test_support::{
-        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+        Instances, assert_exact_with_generating, count_roots_on_two_branches,
+        first_angles_closer_than,
     };
     use crate::sp::vector::rotate;
 
@@ -216,12 +217,7 @@ mod tests {
             let Ok(s) = sp5(p0, p1, p2, p3, k1, k2, k3) else {
                 continue;
             };
-            let close = s.iter().enumerate().any(|(a, x)| {
-                s.iter()
-                    .skip(a + 1)
-                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
-            });
-            if close {
+            if first_angles_closer_than(&s, 4.0 * step) {
                 continue;
             }
             let branches = |t1: f64| {

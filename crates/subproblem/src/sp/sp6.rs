@@ -97,10 +97,10 @@ mod tests {
     use super::*;
     use crate::sp::sp4;
     use crate::sp::test_support::{
-        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+        Instances, assert_exact_with_generating, count_roots_on_two_branches,
+        first_angles_closer_than,
     };
-    use crate::sp::vector::rotate;
-    use crate::sp::vector::scale;
+    use crate::sp::vector::{rotate, scale};
 
     struct Instance {
         h: [Vec3; 4],
@@ -203,12 +203,7 @@ mod tests {
                 continue;
             };
             let step = std::f64::consts::TAU / n as f64;
-            let close = s.iter().enumerate().any(|(a, x)| {
-                s.iter()
-                    .skip(a + 1)
-                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
-            });
-            if close {
+            if first_angles_closer_than(&s, 4.0 * step) {
                 continue;
             }
             let branches = |t1: f64| match sp4(h[1], p[1], k[1], i.d[0] - i.side(0, t1)) {

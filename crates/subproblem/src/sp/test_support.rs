@@ -140,3 +140,15 @@ pub fn count_roots_on_two_branches(n: usize, branches: impl Fn(f64) -> [Option<f
     }
     count
 }
+
+/// Whether two of the solutions have first angles closer than `gap` (a grid scan would not
+/// tell them apart).
+pub fn first_angles_closer_than<const M: usize, const N: usize>(
+    s: &Solutions<[f64; M], N>,
+    gap: f64,
+) -> bool {
+    let all = s.as_slice();
+    all.iter()
+        .enumerate()
+        .any(|(i, x)| all[i + 1..].iter().any(|y| angle_gap(x[0], y[0]) < gap))
+}
