@@ -15,7 +15,9 @@ use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate_cos_sin, 
 /// on a circle, `y = p2 + R(k3, θ3) p3` on another, and `R(k2, θ2)` can carry `y` to `x`
 /// exactly when both have the same height along `k2` and the same length. Those two
 /// conditions map each circle to an ellipse in the plane (height, length²), and their
-/// crossings are the solutions (a quartic); `θ2` is then subproblem 1.
+/// crossings are the solutions (a quartic); `θ2` is then subproblem 1. Every candidate is
+/// checked on the equation itself and kept when it leaves at most [`EXACT_TOLERANCE`] times
+/// the instance's size, `max(‖p0‖ + ‖p1‖, ‖p2‖ + ‖p3‖)`.
 ///
 /// # Errors
 /// [`SubproblemError::NotFinite`] / [`SubproblemError::NotUnitAxis`] for bad input,

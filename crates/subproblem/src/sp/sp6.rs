@@ -18,7 +18,10 @@ use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate_cos_sin};
 /// At most four solutions, all exact; none (an empty list: this subproblem has no
 /// least-squares form) when the conditions cannot hold together. Each projection is linear in
 /// `cos θ` and `sin θ`, so `θ1` traces an ellipse in the plane of the two left sides and `θ2`
-/// another; the solutions are their crossings (a quartic).
+/// another; the solutions are their crossings (a quartic). Every candidate is checked on the
+/// equations themselves and kept when both residuals are at most [`EXACT_TOLERANCE`] times
+/// the instance's size, the larger of `‖h1‖‖p1‖ + ‖h2‖‖p2‖ + |d1|` and
+/// `‖h3‖‖p3‖ + ‖h4‖‖p4‖ + |d2|`.
 ///
 /// # Errors
 /// [`SubproblemError::NotFinite`] / [`SubproblemError::NotUnitAxis`] for bad input, and
