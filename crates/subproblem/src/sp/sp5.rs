@@ -3,8 +3,8 @@
 use super::ellipse_intersection::{AngleEllipse, intersect};
 use super::error::{SubproblemError, finite, negligible, not_parallel, off_axis, unit_axis};
 use super::solutions::{EXACT_TOLERANCE, Solutions};
-use super::sp1::rotation_angle;
-use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate, scale, sub};
+use super::sp1::rotation_cos_sin;
+use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate_cos_sin, scale, sub};
 
 /// Subproblem 5: the angle triples `[θ1, θ2, θ3]` with
 /// `p0 + R(k1, θ1) p1 = R(k2, θ2) (p2 + R(k3, θ3) p3)`, for unit axes through the origin
@@ -15,7 +15,9 @@ use super::vector::{Vec3, add, cross, dot, norm, perpendicular, rotate, scale, s
 /// on a circle, `y = p2 + R(k3, θ3) p3` on another, and `R(k2, θ2)` can carry `y` to `x`
 /// exactly when both have the same height along `k2` and the same length. Those two
 /// conditions map each circle to an ellipse in the plane (height, length²), and their
-/// crossings are the solutions (a quartic); `θ2` is then subproblem 1.
+/// crossings are the solutions (a quartic); `θ2` is then subproblem 1. Every candidate is
+/// checked on the equation itself and kept when it leaves at most [`EXACT_TOLERANCE`] times
+/// the instance's size, `max(‖p0‖ + ‖p1‖, ‖p2‖ + ‖p3‖)`.
 ///
 /// # Errors
 /// [`SubproblemError::NotFinite`] / [`SubproblemError::NotUnitAxis`] for bad input,
@@ -69,9 +71,10 @@ pub fn sp5(
         size,
     )?;
     let mut s = Solutions::new();
-    for &[theta1, theta3] in pairs.iter() {
-        let x = add(p0, rotate(k1, theta1, p1));
-        let y = add(p2, rotate(k3, theta3, p3));
+    for crossing in pairs.iter() {
+        let ([theta1, theta3], [[c1, s1], [c3, s3]]) = (crossing.angles, crossing.units);
+        let x = add(p0, rotate_cos_sin(k1, c1, s1, p1));
+        let y = add(p2, rotate_cos_sin(k3, c3, s3, p3));
         if negligible(perpendicular(y, k2), size) {
             if norm(sub(x, y)) <= EXACT_TOLERANCE * size {
                 return Err(SubproblemError::Degenerate {
@@ -80,8 +83,10 @@ pub fn sp5(
             }
             continue; // y on the axis stays where it is, and x is elsewhere
         }
-        let theta2 = rotation_angle(y, x, k2);
-        if norm(sub(x, rotate(k2, theta2, y))) <= EXACT_TOLERANCE * size {
+        let [c2, s2] = rotation_cos_sin(y, x, k2);
+        let r = c2.hypot(s2);
+        let theta2 = s2.atan2(c2);
+        if norm(sub(x, rotate_cos_sin(k2, c2 / r, s2 / r, y))) <= EXACT_TOLERANCE * size {
             s.push([theta1, theta2, theta3]);
         }
     }
@@ -129,8 +134,10 @@ mod tests {
     use super::*;
     use crate::sp::sp4;
     use crate::sp::test_support::{
-        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+        Instances, assert_exact_with_generating, count_roots_on_two_branches,
+        first_angles_closer_than,
     };
+    use crate::sp::vector::rotate;
 
     /// A random instance closed by known angles, with its size and whether it is generic (the
     /// two conditions cross transversally at the generating angles, so the solution is
@@ -212,12 +219,7 @@ mod tests {
             let Ok(s) = sp5(p0, p1, p2, p3, k1, k2, k3) else {
                 continue;
             };
-            let close = s.iter().enumerate().any(|(a, x)| {
-                s.iter()
-                    .skip(a + 1)
-                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
-            });
-            if close {
+            if first_angles_closer_than(&s, 4.0 * step) {
                 continue;
             }
             let branches = |t1: f64| {

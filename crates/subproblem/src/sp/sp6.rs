@@ -4,7 +4,7 @@
 use super::ellipse_intersection::{AngleEllipse, intersect};
 use super::error::{SubproblemError, finite, finite_scalar, unit_axis};
 use super::solutions::{EXACT_TOLERANCE, Solutions};
-use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate};
+use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate_cos_sin};
 
 /// Subproblem 6: the angle pairs `[θ1, θ2]` with
 ///
@@ -18,7 +18,10 @@ use super::vector::{Vec3, cross, dot, norm, perpendicular, rotate};
 /// At most four solutions, all exact; none (an empty list: this subproblem has no
 /// least-squares form) when the conditions cannot hold together. Each projection is linear in
 /// `cos θ` and `sin θ`, so `θ1` traces an ellipse in the plane of the two left sides and `θ2`
-/// another; the solutions are their crossings (a quartic).
+/// another; the solutions are their crossings (a quartic). Every candidate is checked on the
+/// equations themselves and kept when both residuals are at most [`EXACT_TOLERANCE`] times
+/// the instance's size, the larger of `‖h1‖‖p1‖ + ‖h2‖‖p2‖ + |d1|` and
+/// `‖h3‖‖p3‖ + ‖h4‖‖p4‖ + |d2|`.
 ///
 /// # Errors
 /// [`SubproblemError::NotFinite`] / [`SubproblemError::NotUnitAxis`] for bad input, and
@@ -79,13 +82,14 @@ pub fn sp6(
         ],
         m: [[-r1[0], -r1[1]], [-r3[0], -r3[1]]],
     };
-    let side = |i: usize, theta: f64| dot(h[i], rotate(k[i], theta, p[i]));
+    let side = |i: usize, [c, s]: [f64; 2]| dot(h[i], rotate_cos_sin(k[i], c, s, p[i]));
     let mut s = Solutions::new();
-    for &[theta1, theta2] in intersect(&first, &second, size)?.iter() {
-        let e1 = side(0, theta1) + side(1, theta2) - d1;
-        let e2 = side(2, theta1) + side(3, theta2) - d2;
+    for crossing in intersect(&first, &second, size)?.iter() {
+        let [u1, u2] = crossing.units;
+        let e1 = side(0, u1) + side(1, u2) - d1;
+        let e2 = side(2, u1) + side(3, u2) - d2;
         if e1.abs().max(e2.abs()) <= EXACT_TOLERANCE * size {
-            s.push([theta1, theta2]);
+            s.push(crossing.angles);
         }
     }
     Ok(s)
@@ -96,9 +100,10 @@ mod tests {
     use super::*;
     use crate::sp::sp4;
     use crate::sp::test_support::{
-        Instances, angle_gap, assert_exact_with_generating, count_roots_on_two_branches,
+        Instances, assert_exact_with_generating, count_roots_on_two_branches,
+        first_angles_closer_than,
     };
-    use crate::sp::vector::scale;
+    use crate::sp::vector::{rotate, scale};
 
     struct Instance {
         h: [Vec3; 4],
@@ -201,12 +206,7 @@ mod tests {
                 continue;
             };
             let step = std::f64::consts::TAU / n as f64;
-            let close = s.iter().enumerate().any(|(a, x)| {
-                s.iter()
-                    .skip(a + 1)
-                    .any(|y| angle_gap(x[0], y[0]) < 4.0 * step)
-            });
-            if close {
+            if first_angles_closer_than(&s, 4.0 * step) {
                 continue;
             }
             let branches = |t1: f64| match sp4(h[1], p[1], k[1], i.d[0] - i.side(0, t1)) {
