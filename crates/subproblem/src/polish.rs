@@ -31,7 +31,10 @@ fn error_and_jacobian(
     jacobian: &mut [[f64; 6]; FAMILY_DOF],
 ) -> Option<(f64, [f64; 6])> {
     let pose = chain.jacobian(q, jacobian).ok()?;
-    let (angle, distance) = pose.distance(*target);
+    let dq_core::PoseDistance {
+        rotation: angle,
+        translation: distance,
+    } = pose.distance(*target);
     let (pt, pp) = (target.translation(), pose.translation());
     // target = e · pose with e's rotation in the base frame: e = target · pose⁻¹.
     let mut e = target.rotation() * pose.rotation().conjugate();
@@ -41,7 +44,7 @@ fn error_and_jacobian(
     let v = e.vector();
     let s = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let factor = if s > 1e-300 {
-        2.0 * dq_core::atan2(s, e.w) / s
+        2.0 * s.atan2(e.w) / s
     } else {
         2.0
     };
@@ -142,7 +145,10 @@ pub(crate) fn polish(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; F
 /// The residual of `q` on `chain.fk` (infinite if the chain rejects `q`).
 fn fk_residual(chain: &Chain, target: &UnitDualQuaternion, q: &[f64; FAMILY_DOF]) -> f64 {
     chain.fk(q).map_or(f64::INFINITY, |pose| {
-        let (angle, distance) = pose.distance(*target);
+        let dq_core::PoseDistance {
+            rotation: angle,
+            translation: distance,
+        } = pose.distance(*target);
         angle.max(distance)
     })
 }

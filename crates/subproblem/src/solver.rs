@@ -2,7 +2,7 @@
 //! chain itself.
 
 use chain::Chain;
-use dq_core::UnitDualQuaternion;
+use dq_core::{UnitDualQuaternion, wrap_angle};
 
 use crate::candidates::{Candidates, Target};
 use crate::family::{DetectionTolerance, Family, detect};
@@ -22,17 +22,6 @@ const UNIT_TOLERANCE: f64 = 1e-9;
 /// farther apart than this everywhere except next to such a merge.
 const SAME_BRANCH: f64 = 1e-6;
 
-/// `a` in `(−π, π]`.
-fn wrap(a: f64) -> f64 {
-    use core::f64::consts::{PI, TAU};
-    // Subproblem angles come from atan2, already in range: skip the division and round.
-    if a > -PI && a <= PI {
-        return a;
-    }
-    let w = a - TAU * (a / TAU).round();
-    if w <= -PI { w + TAU } else { w }
-}
-
 /// The norm of a pose's rotation quaternion, if every component is finite and the norm is
 /// 1 (dq-core checks this when it builds a pose with debug assertions on; release builds
 /// can carry bad values this far).
@@ -50,7 +39,7 @@ fn checked_norm(real: [f64; 4], dual: [f64; 4]) -> Result<f64, NoSolution> {
 fn same_branch(a: &[f64; FAMILY_DOF], b: &[f64; FAMILY_DOF]) -> bool {
     a.iter()
         .zip(b)
-        .all(|(x, y)| wrap(x - y).abs() < SAME_BRANCH)
+        .all(|(x, y)| wrap_angle(x - y).abs() < SAME_BRANCH)
 }
 
 /// Closed-form inverse kinematics of any six-revolute chain of a [`Family`]: every branch,
@@ -264,7 +253,7 @@ impl GenericSolver {
             if residual.is_nan() || residual > RESIDUAL_TOLERANCE {
                 continue;
             }
-            let q = q.map(wrap);
+            let q = q.map(wrap_angle);
             if out.iter().any(|s| same_branch(&s.q, &q)) {
                 continue;
             }
@@ -295,14 +284,5 @@ mod tests {
             Err(NoSolution::PoseNotUnit { norm: 2.0 })
         );
         assert_eq!(checked_norm([0.6, 0.8, 0.0, 0.0], [0.0; 4]), Ok(1.0));
-    }
-
-    #[test]
-    fn wrap_lands_in_the_half_open_interval() {
-        use core::f64::consts::PI;
-        assert_eq!(wrap(-PI), PI);
-        assert_eq!(wrap(PI), PI);
-        assert!((wrap(3.0 * PI + 0.5) - (-PI + 0.5)).abs() < 1e-15);
-        assert!((wrap(-0.25) + 0.25).abs() < 1e-18);
     }
 }

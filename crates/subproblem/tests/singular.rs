@@ -36,7 +36,10 @@ fn solve_seeded(chain: &Chain, pose: &UnitDualQuaternion, seed: &[f64; 6]) -> Jo
     let mut out = JointSolutions::new();
     solver.solve_into(pose, seed, &mut out);
     for s in &out {
-        let (angle, distance) = chain.fk(&s.q).unwrap().distance(*pose);
+        let dq_core::PoseDistance {
+            rotation: angle,
+            translation: distance,
+        } = chain.fk(&s.q).unwrap().distance(*pose);
         assert!(angle.max(distance) <= RESIDUAL_TOLERANCE, "{s:?}");
     }
     out

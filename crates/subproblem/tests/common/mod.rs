@@ -58,7 +58,10 @@ pub fn round_trip_within(
         return Err(format!("no solution for {q:?}: {:?}", found.reason()));
     }
     for (n, s) in found.iter().enumerate() {
-        let (angle, distance) = chain.fk(&s.q).map_err(|e| e.to_string())?.distance(pose);
+        let dq_core::PoseDistance {
+            rotation: angle,
+            translation: distance,
+        } = chain.fk(&s.q).map_err(|e| e.to_string())?.distance(pose);
         if angle.max(distance) > RESIDUAL_TOLERANCE || s.residual > RESIDUAL_TOLERANCE {
             return Err(format!(
                 "solution {n} {:?} misses by {angle:e} rad, {distance:e} (reported {:e})",
