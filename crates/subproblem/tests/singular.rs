@@ -56,17 +56,7 @@ fn stretched_elbow_is_one_branch() {
     let ur = ur_analytic::UrSolver::from_chain(&chain)
         .unwrap()
         .solve(&pose);
-    assert_eq!(
-        out.len(),
-        ur.len(),
-        "{:?} vs {:?}",
-        out.as_slice(),
-        ur.as_slice()
-    );
-    for s in &ur {
-        let nearest = common::nearest_gap(out.iter().map(|m| &m.q), &s.joints);
-        assert!(nearest < 1e-7, "{:?} missing ({nearest:e})", s.joints);
-    }
+    common::assert_same_as_ur(&out, &ur, 1e-7, "stretched elbow");
     // The pose is quadratic in the elbow here, so its rounding (1e-16) leaves √1e-16 in q₃.
     let nearest = common::nearest_gap(out.iter().map(|s| &s.q), &q);
     assert!(nearest < 1e-7, "{nearest:e}");

@@ -31,21 +31,7 @@ fn generic_and_ur_closed_forms_agree_on_all_nine_models() {
             common::round_trip(&chain, &generic, &q).unwrap();
             let mine = generic.solve(&pose);
             let theirs = ur.solve(&pose);
-            assert_eq!(
-                mine.len(),
-                theirs.len(),
-                "{name} at {q:?}: {:?} vs {:?}",
-                mine.as_slice(),
-                theirs.as_slice()
-            );
-            for s in &theirs {
-                let nearest = common::nearest_gap(mine.iter().map(|m| &m.q), &s.joints);
-                assert!(
-                    nearest < 1e-9,
-                    "{name} at {q:?}: {:?} missing ({nearest:e})",
-                    s.joints
-                );
-            }
+            common::assert_same_as_ur(&mine, &theirs, 1e-9, &format!("{name} at {q:?}"));
             total += mine.len();
         }
         // Most random poses of a UR have all eight branches.

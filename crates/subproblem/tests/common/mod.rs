@@ -31,6 +31,32 @@ pub fn nearest_gap<'a>(
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Checks that the generic solver's answer `mine` is the UR closed form's `theirs`: as many
+/// solutions, each of theirs within `within` (radians, mod 2π) of one of mine. `context`
+/// names the case in the failure.
+pub fn assert_same_as_ur(
+    mine: &subproblem::JointSolutions,
+    theirs: &ur_analytic::IkSolutions,
+    within: f64,
+    context: &str,
+) {
+    assert_eq!(
+        mine.len(),
+        theirs.len(),
+        "{context}: {:?} vs {:?}",
+        mine.as_slice(),
+        theirs.as_slice()
+    );
+    for s in theirs {
+        let nearest = nearest_gap(mine.iter().map(|m| &m.q), &s.joints);
+        assert!(
+            nearest < within,
+            "{context}: {:?} missing ({nearest:e})",
+            s.joints
+        );
+    }
+}
+
 /// A UR model from the URDFs in `robots/` (`"ur5"`, `"ur10e"`, …), base to tip.
 pub fn ur_model(name: &str) -> Chain {
     let path = format!("{}/../../robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
