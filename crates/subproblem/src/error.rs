@@ -20,7 +20,9 @@ pub enum NotDecomposable {
         joint: String,
     },
     /// The chain has a number of moving joints no family solver takes.
-    #[error("the chain has {dof} moving joints; the closed-form families take 6")]
+    #[error(
+        "the chain has {dof} moving joints; the closed-form families take 6 (the generic solver also 5)"
+    )]
     JointCount {
         /// How many moving joints the chain has.
         dof: usize,

@@ -59,6 +59,21 @@ impl Kinematics {
     /// assert!(subproblem::Kinematics::from_chain(&two).is_err());
     /// ```
     pub fn from_chain(chain: &Chain) -> Result<Self, NotDecomposable> {
+        Self::lines(chain, FAMILY_DOF)
+    }
+
+    /// The lines of a five-revolute chain, joint 6 a placeholder (the tip's z axis through
+    /// the tip) for the caller to replace by a virtual joint held at 0.
+    pub(crate) fn from_five_joint_chain(chain: &Chain) -> Result<Self, NotDecomposable> {
+        let mut k = Self::lines(chain, FAMILY_DOF - 1)?;
+        k.axes[FAMILY_DOF - 1] = mul_mv(&k.tip_rotation, [0.0, 0.0, 1.0]);
+        k.points[FAMILY_DOF - 1] = k.tip_point;
+        Ok(k)
+    }
+
+    /// The lines of a revolute chain of exactly `dof` (≤ 6) joints; the slots past them
+    /// stay zero.
+    fn lines(chain: &Chain, dof: usize) -> Result<Self, NotDecomposable> {
         if let Some(j) = chain
             .joints()
             .iter()
@@ -68,7 +83,7 @@ impl Kinematics {
                 joint: j.name().to_owned(),
             });
         }
-        if chain.dof() != FAMILY_DOF {
+        if chain.dof() != dof {
             return Err(NotDecomposable::JointCount { dof: chain.dof() });
         }
         let mut axes = [[0.0; 3]; FAMILY_DOF];

@@ -23,14 +23,16 @@ const MAX_STEPS: usize = 8;
 
 /// The residual of `q` against `target`: the larger of the position error and the rotation
 /// angle, and the six-vector that moves the tip there (translation, then rotation vector),
-/// with the chain's Jacobian at `q`.
+/// with the chain's Jacobian at `q` (the chain's joints first; a column past them stays
+/// zero, so its damped step is zero too).
 fn error_and_jacobian(
     chain: &Chain,
     target: &UnitDualQuaternion,
     q: &[f64; FAMILY_DOF],
     jacobian: &mut [[f64; 6]; FAMILY_DOF],
 ) -> Option<(f64, [f64; 6])> {
-    let pose = chain.jacobian(q, jacobian).ok()?;
+    let n = chain.dof().min(FAMILY_DOF);
+    let pose = chain.jacobian(&q[..n], &mut jacobian[..n]).ok()?;
     let dq_core::PoseDistance {
         rotation: angle,
         translation: distance,
@@ -105,7 +107,8 @@ fn damped_step(jacobian: &[[f64; 6]; FAMILY_DOF], error: &[f64; 6]) -> [f64; FAM
     x
 }
 
-/// Polishes `q` towards `target` on `chain` and returns the final residual (`f64::INFINITY`
+/// Polishes `q` towards `target` on `chain` (its first `chain.dof()` values, at most six;
+/// the rest are left as they are) and returns the final residual (`f64::INFINITY`
 /// if the chain rejects the values, e.g. NaN). Leaves a branch within [`GOOD_ENOUGH`] as it
 /// is; otherwise stops at rounding, after [`MAX_STEPS`], or when a step no longer helps,
 /// keeping the best values seen.
@@ -144,11 +147,13 @@ pub(crate) fn polish(chain: &Chain, target: &UnitDualQuaternion, q: &mut [f64; F
 
 /// The residual of `q` on `chain.fk` (infinite if the chain rejects `q`).
 fn fk_residual(chain: &Chain, target: &UnitDualQuaternion, q: &[f64; FAMILY_DOF]) -> f64 {
-    chain.fk(q).map_or(f64::INFINITY, |pose| {
-        let dq_core::PoseDistance {
-            rotation: angle,
-            translation: distance,
-        } = pose.distance(*target);
-        angle.max(distance)
-    })
+    chain
+        .fk(&q[..chain.dof().min(FAMILY_DOF)])
+        .map_or(f64::INFINITY, |pose| {
+            let dq_core::PoseDistance {
+                rotation: angle,
+                translation: distance,
+            } = pose.distance(*target);
+            angle.max(distance)
+        })
 }

@@ -15,7 +15,8 @@ pub const MAX_BRANCHES: usize = 8;
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct JointSolution {
-    /// Joint values in chain order (radians, in `(−π, π]`).
+    /// Joint values in chain order (radians, in `(−π, π]`); for a five-joint chain the last
+    /// is 0 and not a joint.
     pub q: [f64; FAMILY_DOF],
     /// The larger of the position error (length units) and the rotation error (radians) of
     /// `chain.fk(q)` against the asked pose.
@@ -40,6 +41,10 @@ pub enum NoSolution {
         /// The norm found.
         norm: f64,
     },
+    /// A five-joint arm reaches only some orientations at a place; this pose needs a turn
+    /// about the tip that the arm lacks.
+    #[error("a five-joint arm cannot take this orientation here (it needs a sixth joint)")]
+    NeedsSixthJoint,
     /// No branch reaches the pose: it lies out of the arm's reach (or needs an orientation
     /// the arm cannot take there).
     #[error("the pose is out of reach: no branch reproduces it to {tolerance:e}")]

@@ -9,12 +9,18 @@ use crate::family::{DetectionTolerance, Family, detect};
 use crate::kinematics::{FAMILY_DOF, Kinematics};
 use crate::polish::{RESIDUAL_TOLERANCE, polish};
 use crate::solution::{JointSolution, JointSolutions, NoSolution};
-use crate::vector::{mul_mtv, neg, quaternion_matrix, transpose};
+use crate::vector::{
+    add, cross, dot, mul_mtv, neg, norm, quaternion_matrix, scale, sub, transpose,
+};
 use crate::{NotDecomposable, spherical, three_parallel};
 
 /// How far a pose's rotation quaternion may be from unit length (a normalised quaternion
 /// is within a few 1e-16).
 const UNIT_TOLERANCE: f64 = 1e-9;
+
+/// How close to 0 the virtual sixth joint of a five-joint arm must come out for the branch
+/// to be the arm's (then the polish on the five-joint chain decides).
+const VIRTUAL_AT_ZERO: f64 = 1e-8;
 
 /// Two branches closer than this in every joint (radians, modulo 2π) are one. At a double
 /// root (a stretched elbow) rounding of the pose, 1e-16, splits the root into two about
@@ -45,6 +51,11 @@ fn same_branch(a: &[f64; FAMILY_DOF], b: &[f64; FAMILY_DOF]) -> bool {
 /// Closed-form inverse kinematics of any six-revolute chain of a [`Family`]: every branch,
 /// each polished on the chain's own forward kinematics to [`RESIDUAL_TOLERANCE`].
 ///
+/// A five-revolute chain is solved as a six-joint one with a virtual sixth joint at its tip
+/// (through axis 5, square to it) held at 0: the answers with that joint at 0 are the
+/// arm's, polished on the five-joint chain; a pose the arm cannot orient to gives
+/// [`NoSolution::NeedsSixthJoint`]. Its solutions carry 0 as the sixth value.
+///
 /// ```
 /// use chain::{Chain, DhConvention, DhJoint};
 /// use std::f64::consts::FRAC_PI_2;
@@ -72,13 +83,15 @@ pub struct GenericSolver {
     family: Family,
     /// The lines of the solving direction, points of meeting axes at their meeting point.
     kinematics: Kinematics,
+    /// A five-joint chain: joint 6 of `kinematics` is a virtual joint at the tip, held at 0.
+    five_joints: bool,
 }
 
 impl GenericSolver {
     /// Detects the chain's family with [`DetectionTolerance::default`].
     ///
     /// # Errors
-    /// [`NotDecomposable`]: a prismatic joint, not six joints, or no family.
+    /// [`NotDecomposable`]: a prismatic joint, not five or six joints, or no family.
     ///
     /// ```
     /// use chain::{Chain, DhConvention, DhJoint};
@@ -106,12 +119,17 @@ impl GenericSolver {
         chain: &Chain,
         tolerance: DetectionTolerance,
     ) -> Result<Self, NotDecomposable> {
-        let lines = Kinematics::from_chain(chain)?;
-        let (family, kinematics) = detect(&lines, tolerance)?;
+        let five_joints = chain.dof() == FAMILY_DOF - 1;
+        let (family, kinematics) = if five_joints {
+            detect_with_virtual_joint(&Kinematics::from_five_joint_chain(chain)?, tolerance)?
+        } else {
+            detect(&Kinematics::from_chain(chain)?, tolerance)?
+        };
         Ok(Self {
             chain: chain.clone(),
             family,
             kinematics,
+            five_joints,
         })
     }
 
@@ -244,10 +262,19 @@ impl GenericSolver {
                 );
             }
         }
+        let mut off_the_arm = false;
         for raw in candidates.as_slice() {
             let mut q = *raw;
             if reversed {
                 q.reverse();
+            }
+            if self.five_joints {
+                // Only the six-joint answers with the virtual joint at 0 are the arm's.
+                if wrap_angle(q[FAMILY_DOF - 1]).abs() > VIRTUAL_AT_ZERO {
+                    off_the_arm = true;
+                    continue;
+                }
+                q[FAMILY_DOF - 1] = 0.0;
             }
             let residual = polish(&self.chain, pose, &mut q);
             if residual.is_nan() || residual > RESIDUAL_TOLERANCE {
@@ -260,11 +287,62 @@ impl GenericSolver {
             out.push(JointSolution { q, residual });
         }
         if out.is_empty() {
-            out.set_reason(NoSolution::Unreachable {
-                tolerance: RESIDUAL_TOLERANCE,
+            out.set_reason(if off_the_arm {
+                NoSolution::NeedsSixthJoint
+            } else {
+                NoSolution::Unreachable {
+                    tolerance: RESIDUAL_TOLERANCE,
+                }
             });
         }
     }
+}
+
+/// The family of a five-joint arm with a virtual sixth joint at its tip: an axis through
+/// axis 5 (where it passes closest to axis 4, or nearest the tip), square to it, is tried in
+/// the two directions square to axes 4 and 5. Held at 0 the virtual joint changes nothing;
+/// its axis only completes a family (a spherical wrist when axes 4 and 5 meet, the
+/// three-parallel layout when axes 2–4 are parallel).
+fn detect_with_virtual_joint(
+    five: &Kinematics,
+    tolerance: DetectionTolerance,
+) -> Result<(Family, Kinematics), NotDecomposable> {
+    let (h4, h5) = (five.axes[3], five.axes[4]);
+    let (o4, o5) = (five.points[3], five.points[4]);
+    let unit = |v: [f64; 3]| {
+        let n = norm(v);
+        (n > 1e-9).then(|| scale(1.0 / n, v))
+    };
+    // Square to both axes, or (parallel axes) square to axis 5 towards axis 4.
+    let normal = unit(cross(h4, h5))
+        .or_else(|| unit(cross(h5, cross(sub(o4, o5), h5))))
+        .unwrap_or([h5[1], h5[2], h5[0]]);
+    let other = unit(cross(h5, normal)).unwrap_or(normal);
+    // The point of axis 5 closest to axis 4 (its own point if they are parallel).
+    let n = cross(h4, h5);
+    let nn = dot(n, n);
+    let closest = if nn > 1e-18 {
+        add(o5, scale(dot(cross(h4, n), sub(o5, o4)) / nn, h5))
+    } else {
+        o5
+    };
+    let nearest_tip = add(o5, scale(dot(h5, sub(five.tip_point, o5)), h5));
+    let mut last = Err(NotDecomposable::NoFamily {
+        why: "five joints, and no virtual sixth axis through axis 5 completes a family".into(),
+    });
+    for point in [closest, nearest_tip] {
+        for axis in [normal, other] {
+            let mut k = *five;
+            k.axes[FAMILY_DOF - 1] = axis;
+            k.points[FAMILY_DOF - 1] = point;
+            match detect(&k, tolerance) {
+                Ok(found) => return Ok(found),
+                Err(e @ NotDecomposable::CoincidentAxes { .. }) => last = Err(e),
+                Err(_) => {}
+            }
+        }
+    }
+    last
 }
 
 #[cfg(test)]

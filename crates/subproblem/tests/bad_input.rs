@@ -43,15 +43,20 @@ fn zero_length_links_make_coincident_axes() {
 }
 
 #[test]
-fn five_and_seven_joint_chains_are_refused() {
-    for n in [5, 7] {
+fn seven_joints_and_a_general_five_joint_arm_are_refused() {
+    let general = |n| {
         let rows = vec![DhJoint::revolute(0.1, 0.2, FRAC_PI_2, 0.0); n];
-        let arm = Chain::from_dh(DhConvention::Standard, &rows).unwrap();
-        assert_eq!(
-            GenericSolver::from_chain(&arm).unwrap_err(),
-            NotDecomposable::JointCount { dof: n }
-        );
-    }
+        GenericSolver::from_chain(&Chain::from_dh(DhConvention::Standard, &rows).unwrap())
+            .unwrap_err()
+    };
+    assert_eq!(general(7), NotDecomposable::JointCount { dof: 7 });
+    assert_eq!(general(4), NotDecomposable::JointCount { dof: 4 });
+    assert_eq!(
+        general(5),
+        NotDecomposable::NoFamily {
+            why: "five joints, and no virtual sixth axis through axis 5 completes a family".into()
+        }
+    );
 }
 
 #[test]
