@@ -229,8 +229,8 @@ fn quadratic_roots(c: &[f64; 5], tolerance: f64, roots: &mut Roots) {
 }
 
 /// A bound beyond which `c` (degree `n ≥ 1`) has no root: Fujiwara's,
-/// `2 max(|c[n−1]/c[n]|, |c[n−2]/c[n]|^½, …, |c[0]/(2 c[n])|^(1/n))`, a little enlarged so
-/// that the polynomial is nonzero at it.
+/// `2 max(|c[n−1]/c[n]|, |c[n−2]/c[n]|^½, …, |c[0]/(2 c[n])|^(1/n))` (with the cube root
+/// bounded by square roots), a little enlarged so that the polynomial is nonzero at it.
 fn root_bound(c: &[f64; 5], n: usize) -> f64 {
     let mut bound = 0.0_f64;
     for i in 1..=n {
@@ -241,7 +241,9 @@ fn root_bound(c: &[f64; 5], n: usize) -> f64 {
         let root = match i {
             1 => ratio,
             2 => ratio.sqrt(),
-            3 => ratio.cbrt(),
+            // x^(1/3) ≤ max(x^(1/2), x^(1/4)) for every x ≥ 0; square roots cost far less
+            // than a cube root.
+            3 => ratio.sqrt().max(ratio.sqrt().sqrt()),
             _ => ratio.sqrt().sqrt(),
         };
         bound = bound.max(root);
