@@ -1,0 +1,118 @@
+//! What the generic solver's tests share: the round-trip check and joint-space comparisons.
+
+// Each test binary compiles this module and uses part of it.
+#![allow(dead_code)]
+
+use chain::Chain;
+use subproblem::{GenericSolver, RESIDUAL_TOLERANCE};
+
+/// `a − b` in `(−π, π]`.
+pub fn angle_gap(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// The largest joint gap (modulo 2π) between two configurations.
+pub fn joint_gap(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(&x, &y)| angle_gap(x, y))
+        .fold(0.0, f64::max)
+}
+
+/// The smallest [`joint_gap`] between `q` and any of `configurations`.
+pub fn nearest_gap<'a>(
+    configurations: impl IntoIterator<Item = &'a [f64; 6]>,
+    q: &[f64; 6],
+) -> f64 {
+    configurations
+        .into_iter()
+        .map(|c| joint_gap(c, q))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Checks that the generic solver's answer `mine` is the UR closed form's `theirs`: as many
+/// solutions, each of theirs within `within` (radians, mod 2π) of one of mine. `context`
+/// names the case in the failure.
+pub fn assert_same_as_ur(
+    mine: &subproblem::JointSolutions,
+    theirs: &ur_analytic::IkSolutions,
+    within: f64,
+    context: &str,
+) {
+    assert_eq!(
+        mine.len(),
+        theirs.len(),
+        "{context}: {:?} vs {:?}",
+        mine.as_slice(),
+        theirs.as_slice()
+    );
+    for s in theirs {
+        let nearest = nearest_gap(mine.iter().map(|m| &m.q), &s.joints);
+        assert!(
+            nearest < within,
+            "{context}: {:?} missing ({nearest:e})",
+            s.joints
+        );
+    }
+}
+
+/// A UR model from the URDFs in `robots/` (`"ur5"`, `"ur10e"`, …), base to tip.
+pub fn ur_model(name: &str) -> Chain {
+    let path = format!("{}/../../robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    Chain::from_urdf_file(&path, None, None).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// Solves the pose of `q` and checks the answer: not empty; every solution in `(−π, π]`,
+/// reproducing the pose on the chain's own FK to the residual tolerance (recomputed here,
+/// not taken from the solver); no two solutions the same; `q` among them (mod 2π).
+/// Returns the number of solutions, or what failed.
+pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result<usize, String> {
+    round_trip_within(chain, solver, q, 1e-8)
+}
+
+/// [`round_trip`] with the generating joints found within `found_within` (radians).
+pub fn round_trip_within(
+    chain: &Chain,
+    solver: &GenericSolver,
+    q: &[f64; 6],
+    found_within: f64,
+) -> Result<usize, String> {
+    let pose = chain.fk(q).map_err(|e| e.to_string())?;
+    let found = solver.solve(&pose);
+    if found.is_empty() {
+        return Err(format!("no solution for {q:?}: {:?}", found.reason()));
+    }
+    for (n, s) in found.iter().enumerate() {
+        let dq_core::PoseDistance {
+            rotation: angle,
+            translation: distance,
+        } = chain.fk(&s.q).map_err(|e| e.to_string())?.distance(pose);
+        if angle.max(distance) > RESIDUAL_TOLERANCE || s.residual > RESIDUAL_TOLERANCE {
+            return Err(format!(
+                "solution {n} {:?} misses by {angle:e} rad, {distance:e} (reported {:e})",
+                s.q, s.residual
+            ));
+        }
+        if s.q
+            .iter()
+            .any(|x| !(*x > -std::f64::consts::PI && *x <= std::f64::consts::PI))
+        {
+            return Err(format!("solution {n} {:?} out of (−π, π]", s.q));
+        }
+        if found.as_slice()[..n]
+            .iter()
+            .any(|t| joint_gap(&t.q, &s.q) < 1e-6)
+        {
+            return Err(format!("solution {n} {:?} is a duplicate", s.q));
+        }
+    }
+    let nearest = nearest_gap(found.iter().map(|s| &s.q), q);
+    if nearest > found_within {
+        return Err(format!(
+            "generating joints {q:?} not found (nearest at {nearest:e}) among {:?}",
+            found.as_slice()
+        ));
+    }
+    Ok(found.len())
+}
