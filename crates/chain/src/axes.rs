@@ -27,6 +27,17 @@ pub(crate) enum AxisKind {
 }
 
 impl AxisKind {
+    /// The unit axis as a vector.
+    #[inline(always)]
+    pub(crate) fn vector(self) -> [f64; 3] {
+        match self {
+            Self::X(sign) => [sign, 0.0, 0.0],
+            Self::Y(sign) => [0.0, sign, 0.0],
+            Self::Z(sign) => [0.0, 0.0, sign],
+            Self::General(a) => a,
+        }
+    }
+
     pub(crate) fn of(axis: [f64; 3]) -> Self {
         match axis {
             [x, 0.0, 0.0] if x.abs() == 1.0 => Self::X(x),
@@ -52,4 +63,13 @@ pub(crate) fn unit_sin_cos(sin: f64, cos: f64) -> SinCos {
         sin: sin / n,
         cos: cos / n,
     }
+}
+
+/// One moving joint of a forward-kinematics pass: its constant origin, in the pass's own
+/// representation, then its motion about or along its axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct JointStep<Origin> {
+    pub(crate) origin: Origin,
+    pub(crate) axis: AxisKind,
+    pub(crate) prismatic: bool,
 }

@@ -5,7 +5,7 @@
 
 use dq_core::{Quaternion, SinCos, UnitDualQuaternion, fast::sin_cos};
 
-use crate::axes::{Axis, AxisKind, SNAP, snap_translation, unit_sin_cos};
+use crate::axes::{Axis, AxisKind, JointStep, SNAP, snap_translation, unit_sin_cos};
 
 /// A URDF origin as a unit dual quaternion: `Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll)`.
 pub(crate) fn dq_from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> UnitDualQuaternion {
@@ -156,12 +156,7 @@ impl DqConstant {
 }
 
 /// One moving joint of the fast path: its constant origin, then its motion.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct DqJointStep {
-    pub(crate) origin: DqConstant,
-    pub(crate) axis: AxisKind,
-    pub(crate) prismatic: bool,
-}
+pub(crate) type DqJointStep = JointStep<DqConstant>;
 
 impl DqJointStep {
     /// `t · origin · motion(q)`: one half-angle `sin_cos` for a revolute joint.
@@ -196,12 +191,7 @@ impl DqJointStep {
         half: SinCos,
     ) -> UnitDualQuaternion {
         if self.prismatic {
-            let a = match self.axis {
-                AxisKind::X(sign) => [sign, 0.0, 0.0],
-                AxisKind::Y(sign) => [0.0, sign, 0.0],
-                AxisKind::Z(sign) => [0.0, 0.0, sign],
-                AxisKind::General(a) => a,
-            };
+            let a = self.axis.vector();
             return t.mul_translation([q * a[0], q * a[1], q * a[2]]);
         }
         match self.axis {

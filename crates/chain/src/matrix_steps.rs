@@ -6,7 +6,7 @@
 use dq_core::{SinCos, UnitDualQuaternion};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use crate::axes::{Axis, AxisKind, SNAP, snap_translation, unit_sin_cos};
+use crate::axes::{Axis, AxisKind, JointStep, SNAP, snap_translation, unit_sin_cos};
 
 /// A rigid transform as a rotation matrix and a translation, `p ↦ R p + t` (the reference
 /// representation, built without dq-core).
@@ -267,12 +267,7 @@ fn swap_columns(r: &mut Matrix3<f64>, i: usize, j: usize, negative: bool) {
 }
 
 /// One moving joint of the reference path.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct MatrixJointStep {
-    pub(crate) origin: MatrixConstant,
-    pub(crate) axis: AxisKind,
-    pub(crate) prismatic: bool,
-}
+pub(crate) type MatrixJointStep = JointStep<MatrixConstant>;
 
 impl MatrixJointStep {
     /// `iso ← iso · origin · motion(q)`, given the sine and cosine of `q` (unused when
@@ -287,12 +282,7 @@ impl MatrixJointStep {
     #[inline(always)]
     pub(crate) fn motion_with(&self, iso: &mut Iso, q: f64, angle: SinCos) {
         if self.prismatic {
-            let a = match self.axis {
-                AxisKind::X(sign) => Vector3::new(sign, 0.0, 0.0),
-                AxisKind::Y(sign) => Vector3::new(0.0, sign, 0.0),
-                AxisKind::Z(sign) => Vector3::new(0.0, 0.0, sign),
-                AxisKind::General(a) => Vector3::new(a[0], a[1], a[2]),
-            };
+            let a = Vector3::from(self.axis.vector());
             iso.t += iso.r * (a * q);
             return;
         }
