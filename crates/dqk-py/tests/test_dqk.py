@@ -260,3 +260,11 @@ def test_solution_sets_equal_ur_analytic_ik(model):
         gaps = angle_gap(ours[:, None, :], theirs[None, :, :])
         assert gaps.min(axis=1).max() < 1e-7
         assert gaps.min(axis=0).max() < 1e-7
+
+
+def test_readme_example_runs(capsys):
+    """The README's example, run as written."""
+    text = (REPO / "crates" / "dqk-py" / "README.md").read_text()
+    example = text.split("```python\n", 1)[1].split("```", 1)[0]
+    exec(compile(example, "README.md", "exec"), {})
+    assert capsys.readouterr().out.startswith("8 ")
