@@ -120,7 +120,14 @@ impl PyRobot {
         tcp: Option<FloatArray<'_>>,
         mount: Option<FloatArray<'_>>,
     ) -> PyResult<Self> {
-        configure(dqk::Robot::from_urdf_file(path), base, tip, lock, tcp, mount)
+        configure(
+            dqk::Robot::from_urdf_file(path),
+            base,
+            tip,
+            lock,
+            tcp,
+            mount,
+        )
     }
 
     /// The robot of the URDF text `urdf`, with the keyword arguments of `Robot(...)`.

@@ -87,9 +87,12 @@ def test_pose_forms_agree(ur5):
 
 def test_fk_equals_the_cli():
     """The dqk binary (the Rust CLI) and the bindings give the same pose."""
-    cli = os.environ.get("DQK_CLI") or REPO / "target" / "debug" / "dqk"
-    if not pathlib.Path(cli).exists():
-        pytest.skip(f"no dqk binary at {cli} (set DQK_CLI)")
+    cli = os.environ.get("DQK_CLI")
+    if cli is None:
+        cli = REPO / "target" / "debug" / "dqk"
+        if not cli.exists():
+            pytest.skip(f"no dqk binary at {cli} (set DQK_CLI)")
+    # With DQK_CLI set (as CI does) a missing binary fails the test below.
     rng = np.random.default_rng(11)
     arm = dqk.Robot("ur10e")
     for q in random_joints(rng, 5):
