@@ -29,39 +29,38 @@ pub(crate) struct PyRobot {
     robot: dqk::Robot,
 }
 
-/// One optional pose argument (`tcp`, `mount`), read as a single pose.
-fn single_pose(what: &str, a: Option<FloatArray<'_>>) -> PyResult<Option<UnitDualQuaternion>> {
-    let Some(a) = a else { return Ok(None) };
+/// A pose argument (`tcp`, `mount`), read as a single pose.
+fn single_pose(what: &str, a: FloatArray<'_>) -> PyResult<UnitDualQuaternion> {
     let read = poses(what, &a.as_array())?;
-    if read.batched {
-        return Err(refused(format!("{what}: expected one pose, not a batch")));
+    match read.poses.first() {
+        Some(pose) if !read.batched => Ok(*pose),
+        _ => Err(refused(format!("{what}: expected one pose, not a batch"))),
     }
-    Ok(read.poses.first().copied())
 }
 
-/// The keyword arguments every constructor shares, applied to `builder`.
+/// The keyword arguments every constructor takes (`base`, `tip`, `lock`, `tcp`, `mount`),
+/// applied to `builder`; any other keyword is refused, not ignored.
 fn configure(
     mut builder: dqk::RobotBuilder,
-    base: Option<&str>,
-    tip: Option<&str>,
-    lock: Option<BTreeMap<String, f64>>,
-    tcp: Option<FloatArray<'_>>,
-    mount: Option<FloatArray<'_>>,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyRobot> {
-    if let Some(base) = base {
-        builder = builder.base(base);
-    }
-    if let Some(tip) = tip {
-        builder = builder.tip(tip);
-    }
-    for (name, value) in lock.unwrap_or_default() {
-        builder = builder.lock(&name, value);
-    }
-    if let Some(tcp) = single_pose("tcp", tcp)? {
-        builder = builder.tcp(tcp);
-    }
-    if let Some(mount) = single_pose("mount", mount)? {
-        builder = builder.mount(mount);
+    for (key, value) in options.into_iter().flat_map(|d| d.iter()) {
+        let key: String = key.extract()?;
+        builder = match key.as_str() {
+            "base" => builder.base(&value.extract::<String>()?),
+            "tip" => builder.tip(&value.extract::<String>()?),
+            "lock" => {
+                let held: BTreeMap<String, f64> = value.extract()?;
+                held.iter().fold(builder, |b, (name, v)| b.lock(name, *v))
+            }
+            "tcp" => builder.tcp(single_pose("tcp", value.extract()?)?),
+            "mount" => builder.mount(single_pose("mount", value.extract()?)?),
+            other => {
+                return Err(refused(format!(
+                    "unknown keyword `{other}`: expected base, tip, lock, tcp or mount"
+                )));
+            }
+        };
     }
     let robot = builder.build().map_err(refused)?;
     Ok(PyRobot { robot })
@@ -97,51 +96,23 @@ fn each<T: Sync, R: Send>(
 #[pymethods]
 impl PyRobot {
     #[new]
-    #[pyo3(signature = (name, *, base=None, tip=None, lock=None, tcp=None, mount=None))]
-    fn new(
-        name: &str,
-        base: Option<&str>,
-        tip: Option<&str>,
-        lock: Option<BTreeMap<String, f64>>,
-        tcp: Option<FloatArray<'_>>,
-        mount: Option<FloatArray<'_>>,
-    ) -> PyResult<Self> {
-        configure(dqk::Robot::builder(name), base, tip, lock, tcp, mount)
+    #[pyo3(signature = (name, **options))]
+    fn new(name: &str, options: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        configure(dqk::Robot::builder(name), options)
     }
 
     /// The robot of the URDF file at `path`, with the keyword arguments of `Robot(...)`.
     #[staticmethod]
-    #[pyo3(signature = (path, *, base=None, tip=None, lock=None, tcp=None, mount=None))]
-    fn from_urdf(
-        path: PathBuf,
-        base: Option<&str>,
-        tip: Option<&str>,
-        lock: Option<BTreeMap<String, f64>>,
-        tcp: Option<FloatArray<'_>>,
-        mount: Option<FloatArray<'_>>,
-    ) -> PyResult<Self> {
-        configure(
-            dqk::Robot::from_urdf_file(path),
-            base,
-            tip,
-            lock,
-            tcp,
-            mount,
-        )
+    #[pyo3(signature = (path, **options))]
+    fn from_urdf(path: PathBuf, options: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        configure(dqk::Robot::from_urdf_file(path), options)
     }
 
     /// The robot of the URDF text `urdf`, with the keyword arguments of `Robot(...)`.
     #[staticmethod]
-    #[pyo3(signature = (urdf, *, base=None, tip=None, lock=None, tcp=None, mount=None))]
-    fn from_urdf_string(
-        urdf: &str,
-        base: Option<&str>,
-        tip: Option<&str>,
-        lock: Option<BTreeMap<String, f64>>,
-        tcp: Option<FloatArray<'_>>,
-        mount: Option<FloatArray<'_>>,
-    ) -> PyResult<Self> {
-        configure(dqk::Robot::from_urdf_str(urdf), base, tip, lock, tcp, mount)
+    #[pyo3(signature = (urdf, **options))]
+    fn from_urdf_string(urdf: &str, options: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        configure(dqk::Robot::from_urdf_str(urdf), options)
     }
 
     /// The robot's name: the built-in name or the URDF's robot name.

@@ -271,3 +271,10 @@ def test_readme_example_runs(capsys):
     example = text.split("```python\n", 1)[1].split("```", 1)[0]
     exec(compile(example, "README.md", "exec"), {})
     assert capsys.readouterr().out.startswith("8 ")
+
+
+def test_unknown_keyword_is_refused():
+    with pytest.raises(dqk.DqkError, match="unknown keyword `tool`"):
+        dqk.Robot("ur5", tool=[0, 0, 0.1, 0, 0, 0])
+    with pytest.raises(dqk.DqkError, match="tcp: expected one pose"):
+        dqk.Robot("ur5", tcp=np.zeros((2, 6)))

@@ -1,7 +1,9 @@
 """Type stubs of the extension module `dqk._dqk` (re-exported by `dqk`)."""
 
 from os import PathLike
-from typing import Literal, Mapping, Optional, Sequence, Union, overload
+from typing import Literal, Mapping, Optional, Sequence, TypedDict, Union, overload
+
+from typing_extensions import Unpack
 
 import numpy as np
 import numpy.typing as npt
@@ -60,6 +62,15 @@ class CollisionReport:
     def closest(self) -> Optional[tuple[str, str]]: ...
     def __bool__(self) -> bool: ...
 
+class RobotOptions(TypedDict, total=False):
+    """The keyword arguments of every `Robot` constructor."""
+
+    base: str
+    tip: str
+    lock: Mapping[str, float]
+    tcp: ArrayLike
+    mount: ArrayLike
+
 class Robot:
     """A robot arm: chain, IK solver chosen once, collision model on first `check`.
 
@@ -67,36 +78,11 @@ class Robot:
     optionally after one batch axis. Joints: (dof,) or (N, dof).
     """
 
-    def __init__(
-        self,
-        name: str,
-        *,
-        base: Optional[str] = None,
-        tip: Optional[str] = None,
-        lock: Optional[Mapping[str, float]] = None,
-        tcp: Optional[ArrayLike] = None,
-        mount: Optional[ArrayLike] = None,
-    ) -> None: ...
+    def __init__(self, name: str, **options: Unpack[RobotOptions]) -> None: ...
     @staticmethod
-    def from_urdf(
-        path: Union[str, PathLike[str]],
-        *,
-        base: Optional[str] = None,
-        tip: Optional[str] = None,
-        lock: Optional[Mapping[str, float]] = None,
-        tcp: Optional[ArrayLike] = None,
-        mount: Optional[ArrayLike] = None,
-    ) -> Robot: ...
+    def from_urdf(path: Union[str, PathLike[str]], **options: Unpack[RobotOptions]) -> Robot: ...
     @staticmethod
-    def from_urdf_string(
-        urdf: str,
-        *,
-        base: Optional[str] = None,
-        tip: Optional[str] = None,
-        lock: Optional[Mapping[str, float]] = None,
-        tcp: Optional[ArrayLike] = None,
-        mount: Optional[ArrayLike] = None,
-    ) -> Robot: ...
+    def from_urdf_string(urdf: str, **options: Unpack[RobotOptions]) -> Robot: ...
     @property
     def name(self) -> str: ...
     @property
