@@ -278,3 +278,24 @@ def test_unknown_keyword_is_refused():
         dqk.Robot("ur5", tool=[0, 0, 0.1, 0, 0, 0])
     with pytest.raises(dqk.DqkError, match="tcp: expected one pose"):
         dqk.Robot("ur5", tcp=np.zeros((2, 6)))
+
+
+def test_from_urdf_file_equals_the_built_in(ur5):
+    path = REPO / "robots" / "ur5.urdf"
+    from_file = dqk.Robot.from_urdf(path)
+    from_text = dqk.Robot.from_urdf_string(path.read_text())
+    rng = np.random.default_rng(14)
+    q = random_joints(rng, 20)
+    assert np.abs(from_file.fk(q) - ur5.fk(q)).max() < 1e-14
+    assert np.array_equal(from_text.fk(q), from_file.fk(q))
+    short = dqk.Robot.from_urdf(path, tip="wrist_3_link")
+    assert short.info()["tip"] == "wrist_3_link"
+
+
+def test_numeric_solver_answers_without_branches(ur5):
+    held = dqk.Robot("ur5", lock={"shoulder_pan_joint": Q[0]})
+    assert held.solver != ur5.solver
+    sols = held.ik_nearest(held.fk(Q[1:]), Q[1:] + 0.05)
+    assert len(sols) == 1
+    assert not sols.branch.any()
+    assert np.abs(held.fk(sols.joints[0]) - held.fk(Q[1:])).max() < 1e-9
