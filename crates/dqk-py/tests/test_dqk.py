@@ -244,22 +244,75 @@ UR_ANALYTIC_MODELS = [
 ]
 
 
+UR_JOINTS = [
+    # (name, parent, child, xyz of the origin as a function of the DH lengths, rpy)
+    ("shoulder_pan_joint", "base_link", "shoulder_link", lambda p: (0, 0, p[0]), "0 0 0"),
+    ("shoulder_lift_joint", "shoulder_link", "upper_arm_link", lambda p: (0, 0, 0), "1.5707963267948966 0 0"),
+    ("elbow_joint", "upper_arm_link", "forearm_link", lambda p: (p[1], 0, 0), "0 0 0"),
+    ("wrist_1_joint", "forearm_link", "wrist_1_link", lambda p: (p[2], 0, p[3]), "0 0 0"),
+    ("wrist_2_joint", "wrist_1_link", "wrist_2_link", lambda p: (0, -p[4], 0), "1.5707963267948966 0 0"),
+    ("wrist_3_joint", "wrist_2_link", "wrist_3_link", lambda p: (0, p[5], 0),
+     "1.5707963267948966 3.141592653589793 3.141592653589793"),
+]
+
+
+def ur_urdf(lengths):
+    """A kinematic-only URDF of a UR arm with DH lengths (d1, a2, a3, d4, d5, d6), base_link
+    to tool0, with the frames of robots/ur*.urdf (the elbow limited to ±π as there)."""
+    links = ["base_link"] + [child for _, _, child, _, _ in UR_JOINTS] + ["flange", "tool0"]
+    out = ["<robot name='ur_fit'>"] + [f"<link name='{n}'/>" for n in links]
+    for name, parent, child, xyz, rpy in UR_JOINTS:
+        bound = np.pi if name == "elbow_joint" else 2 * np.pi
+        out.append(
+            f"<joint name='{name}' type='revolute'><parent link='{parent}'/>"
+            f"<child link='{child}'/><origin xyz='{' '.join(map(repr, map(float, xyz(lengths))))}' rpy='{rpy}'/>"
+            f"<axis xyz='0 0 1'/><limit lower='{-bound!r}' upper='{bound!r}' effort='1' velocity='1'/></joint>"
+        )
+    out.append("<joint name='f' type='fixed'><parent link='wrist_3_link'/><child link='flange'/>"
+               "<origin xyz='0 0 0' rpy='0 -1.5707963267948966 -1.5707963267948966'/></joint>")
+    out.append("<joint name='t' type='fixed'><parent link='flange'/><child link='tool0'/>"
+               "<origin xyz='0 0 0' rpy='1.5707963267948966 0 1.5707963267948966'/></joint>")
+    return "".join(out) + "</robot>"
+
+
+def fitted_ur(theirs_model, rng):
+    """A dqk robot with the DH lengths of an ur_analytic_ik model. The tool position is
+    linear in the six lengths for fixed joints, so the lengths are the least-squares fit of
+    its FK at random joints, the columns taken from dqk's FK of one-length URDFs."""
+    unit = [dqk.Robot.from_urdf_string(ur_urdf(np.eye(6)[i]), tip="tool0") for i in range(6)]
+    q = random_joints(rng, 12)
+    columns = np.stack([u.fk(q)[:, :3, 3].ravel() for u in unit], axis=1)
+    target = np.concatenate([theirs_model.forward_kinematics(*row)[:3, 3] for row in q])
+    lengths = np.linalg.lstsq(columns, target, rcond=None)[0]
+    return dqk.Robot.from_urdf_string(ur_urdf(lengths), tip="tool0")
+
+
+def test_ur_urdf_reproduces_the_built_in(ur5):
+    fit = dqk.Robot.from_urdf_string(
+        ur_urdf([0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823]), tip="tool0"
+    )
+    q = random_joints(np.random.default_rng(15), 20)
+    assert np.abs(fit.fk(q) - ur5.fk(q)).max() < 1e-14
+    assert fit.solver == ur5.solver
+
+
 @pytest.mark.parametrize("model", UR_ANALYTIC_MODELS)
 def test_solution_sets_equal_ur_analytic_ik(model):
     ur_analytic_ik = pytest.importorskip("ur_analytic_ik")
-    if model not in dqk.built_in_names():
-        pytest.skip(f"{model} is not a dqk built-in robot")
     theirs_model = getattr(ur_analytic_ik, model)
-    arm = dqk.Robot(model)
     rng = np.random.default_rng(13)
+    # The built-in where dqk has one; otherwise the arm fitted to ur_analytic_ik's FK.
+    built_in = model in dqk.built_in_names()
+    arm = dqk.Robot(model) if built_in else fitted_ur(theirs_model, rng)
+    assert arm.solver == "closed-form"
     for q in random_joints(rng, 100):
         pose = arm.fk(q)
         assert np.abs(pose - theirs_model.forward_kinematics(*q)).max() < 1e-12
         ours = arm.ik(pose).joints
         theirs = np.asarray(theirs_model.inverse_kinematics(pose))
         assert 1 <= len(ours) == len(theirs) <= 8
-        # Same set: every solution of one is within 1e-7 rad (their tolerance) of one of
-        # the other's, modulo 2π.
+        # Same set: every solution of one is within 1e-7 rad of one of the other's,
+        # modulo 2π.
         gaps = angle_gap(ours[:, None, :], theirs[None, :, :])
         assert gaps.min(axis=1).max() < 1e-7
         assert gaps.min(axis=0).max() < 1e-7
