@@ -145,6 +145,8 @@ pub(crate) struct Joints {
     pub(crate) flat: Vec<f64>,
     pub(crate) width: usize,
     pub(crate) batched: bool,
+    /// The number of rows (1 without a batch axis).
+    pub(crate) count: usize,
 }
 
 impl Joints {
@@ -152,9 +154,9 @@ impl Joints {
     /// is checked by the robot, whose error names the expected count.
     pub(crate) fn read(what: &str, a: &ArrayViewD<'_, f64>) -> PyResult<Self> {
         let shape = a.shape();
-        let (width, batched) = match shape {
-            [n] => (*n, false),
-            [_, n] => (*n, true),
+        let (width, batched, count) = match shape {
+            [n] => (*n, false, 1),
+            [rows, n] => (*n, true, *rows),
             _ => {
                 return Err(refused(format!(
                     "{what}: expected shape (dof,) or (N, dof), got {shape:?}"
@@ -165,14 +167,15 @@ impl Joints {
             flat: a.iter().copied().collect(),
             width,
             batched,
+            count,
         })
     }
 
-    /// The rows, one joint vector each (one empty row for an empty 1-D input, so that its
-    /// length is reported rather than ignored).
+    /// The rows, one joint vector each (empty rows kept, so that their length is reported
+    /// rather than ignored).
     pub(crate) fn rows(&self) -> Vec<&[f64]> {
         if self.width == 0 {
-            return if self.batched { Vec::new() } else { vec![&[]] };
+            return vec![&[]; self.count];
         }
         self.flat.chunks_exact(self.width).collect()
     }

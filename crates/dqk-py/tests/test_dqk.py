@@ -182,6 +182,9 @@ def test_wrong_shapes(ur5):
         ur5.fk([0, 0, np.inf, 0, 0, 0])
     with pytest.raises(dqk.DqkError, match="one seed per pose"):
         ur5.ik_nearest(ur5.fk(np.zeros((3, 6))), np.zeros((2, 6)))
+    with pytest.raises(dqk.DqkError, match=r"q\[0\]: joints: expected 6 values, got 0"):
+        ur5.fk(np.zeros((2, 0)))
+    assert ur5.fk(np.zeros((0, 6))).shape == (0, 4, 4)
     with pytest.raises(dqk.DqkError, match="form"):
         ur5.fk(Q, form="euler")
 
