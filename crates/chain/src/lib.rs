@@ -38,6 +38,7 @@ mod jacobian;
 mod model;
 mod numeric_ik;
 mod steps;
+pub mod turns;
 mod urdf;
 
 pub use dh::{DhConvention, DhJoint};

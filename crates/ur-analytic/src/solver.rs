@@ -1,6 +1,6 @@
 //! `UrSolver`: the closed form wrapped with the chain's frames, joint limits and residuals.
 
-use chain::{Chain, JointLimits};
+use chain::{Chain, JointLimits, turns};
 use dq_core::UnitDualQuaternion;
 
 use crate::closed_form::{
@@ -317,11 +317,9 @@ impl UrSolver {
         }
         let limits = self.limits;
         for s in sols.as_mut_slice() {
-            for (value, limit) in s.joints.iter_mut().zip(limits) {
-                *value = into_limits(*value, limit);
-            }
+            turns::into_limits(&mut s.joints, &limits);
         }
-        sols.retain(|s| s.joints.iter().zip(limits).all(|(v, l)| l.contains(*v)));
+        sols.retain(|s| turns::within_limits(&s.joints, &limits));
         if sols.is_empty() {
             sols.set_unreachable(Unreachable::OutsideJointLimits);
         }
@@ -450,16 +448,18 @@ impl UrSolver {
         weights: &[f64; 6],
     ) -> Option<IkSolution> {
         let sols = self.solve_seeded(pose, seed);
-        sols.iter()
-            .map(|s| {
-                let mut s = *s;
-                for ((value, target), limit) in s.joints.iter_mut().zip(seed).zip(self.limits) {
-                    *value = nearest_turn(*value, *target, limit);
-                }
-                (weighted_distance(&s.joints, seed, weights), s)
-            })
-            .min_by(|a, b| a.0.total_cmp(&b.0))
-            .map(|(_, s)| s)
+        let mut best = [0.0; 6];
+        let (index, _) = turns::nearest_solution(
+            sols.iter().map(|s| &s.joints[..]),
+            seed,
+            weights,
+            &self.limits,
+            &mut best,
+        )?;
+        Some(IkSolution {
+            joints: best,
+            ..sols.as_slice()[index]
+        })
     }
 
     /// Every 2π variant of every solution inside the joint limits (a UR joint spans ±2π, so a
@@ -476,19 +476,13 @@ impl UrSolver {
     #[must_use]
     pub fn all_turns(&self, solutions: &IkSolutions) -> Vec<IkSolution> {
         let mut out = Vec::new();
+        let mut scratch = [0.0; 6];
         for s in solutions {
-            let variants: [TurnVariants; 6] =
-                core::array::from_fn(|i| TurnVariants::of(s.joints[i], self.limits[i]));
-            let total: usize = variants.iter().map(|v| v.count).product();
-            for index in 0..total {
-                let mut rest = index;
-                let mut joints = s.joints;
-                for (j, v) in variants.iter().enumerate() {
-                    joints[j] = v.first + core::f64::consts::TAU * (rest % v.count) as f64;
-                    rest /= v.count;
-                }
-                out.push(IkSolution { joints, ..*s });
-            }
+            turns::for_each_turn(&s.joints, &self.limits, &mut scratch, |joints| {
+                let mut variant = *s;
+                variant.joints.copy_from_slice(joints);
+                out.push(variant);
+            });
         }
         out
     }
@@ -512,63 +506,6 @@ impl UrSolver {
             refine_on,
         })
     }
-}
-
-/// The 2π variants of one joint value inside its limits: `first + 2πk`, `k < count`.
-struct TurnVariants {
-    first: f64,
-    count: usize,
-}
-
-impl TurnVariants {
-    fn of(value: f64, limits: JointLimits) -> Self {
-        if !(limits.lower.is_finite() && limits.upper.is_finite()) {
-            return Self {
-                first: value,
-                count: 1,
-            };
-        }
-        let tau = core::f64::consts::TAU;
-        let first = value + tau * ((limits.lower - value) / tau).ceil();
-        let mut count = 0;
-        while first + tau * count as f64 <= limits.upper {
-            count += 1;
-        }
-        Self { first, count }
-    }
-}
-
-/// Brings `value` into `limits` by whole turns when it lies outside, choosing the variant
-/// nearest the original; returns it unchanged when no variant fits (the caller drops it).
-fn into_limits(value: f64, limits: JointLimits) -> f64 {
-    if limits.contains(value) {
-        return value;
-    }
-    nearest_turn(value, value, limits)
-}
-
-/// The 2π variant of `value` inside `limits` nearest `target` (or `value` itself when none
-/// fits or the limits are unbounded).
-fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
-    let tau = core::f64::consts::TAU;
-    let near = value + tau * ((target - value) / tau).round();
-    let candidates = [near - tau, near, near + tau];
-    let bounded = limits.lower.is_finite() || limits.upper.is_finite();
-    let mut best = if bounded && !limits.contains(value) {
-        f64::NAN
-    } else {
-        value
-    };
-    for c in candidates {
-        if limits.contains(c) && (best.is_nan() || (c - target).abs() < (best - target).abs()) {
-            best = c;
-        }
-    }
-    if best.is_nan() { value } else { best }
-}
-
-fn weighted_distance(a: &[f64; 6], b: &[f64; 6], w: &[f64; 6]) -> f64 {
-    (0..6).map(|i| w[i] * (a[i] - b[i]) * (a[i] - b[i])).sum()
 }
 
 /// The larger of the translation error and the rotation angle between two poses.

@@ -1,0 +1,452 @@
+//! Joint-space bookkeeping shared by every inverse-kinematics solver: the limit test, the 2π
+//! variants of revolute joint values, and the variant or solution nearest a seed.
+//!
+//! A revolute joint reaches the same pose at `q + 2πk` for every whole `k`; a solver computes
+//! one representative per branch and these functions move it into the joint limits, list all
+//! the variants the limits allow, or pick the one nearest a seed. Every function works on
+//! slices of any joint count (entries are paired by position; extra entries on the longer side
+//! are ignored) and none allocates.
+//!
+//! A bound that is not finite is open: a joint with both bounds open has every variant in
+//! reach, and enumeration ([`for_each_turn`]) then lists its value as it is, since listing
+//! infinitely many variants says nothing.
+//!
+//! ```
+//! use chain::JointLimits;
+//! use chain::turns::{nearest_turn, turn_count};
+//! use std::f64::consts::{PI, TAU};
+//! let ur = JointLimits { lower: -TAU, upper: TAU };
+//! // 0.5 and 0.5 − 2π both lie within ±2π; the seed 5.0 is nearer 0.5 + 2π, which does not.
+//! assert_eq!(turn_count(&[0.5], &[ur]), 2);
+//! assert!((nearest_turn(0.5, -PI, ur) - (0.5 - TAU)).abs() < 1e-15);
+//! ```
+
+use crate::JointLimits;
+
+const TAU: f64 = core::f64::consts::TAU;
+
+/// Whether every joint value lies within its limits (bounds included).
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::within_limits;
+/// let l = [JointLimits { lower: -1.0, upper: 1.0 }; 2];
+/// assert!(within_limits(&[0.5, -1.0], &l));
+/// assert!(!within_limits(&[0.5, 1.5], &l));
+/// ```
+#[must_use]
+pub fn within_limits(joints: &[f64], limits: &[JointLimits]) -> bool {
+    joints.iter().zip(limits).all(|(&q, l)| l.contains(q))
+}
+
+/// The 2π variants `first + 2πk` (`k < count`) of one joint value that lie within its limits,
+/// in increasing order. `count` is 0 when no variant fits (limits narrower than a turn that
+/// miss the value); when a bound is open, the value itself is the one variant listed (if it
+/// lies within the limits).
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::TurnVariants;
+/// use std::f64::consts::TAU;
+/// let v = TurnVariants::of(1.0, JointLimits { lower: -TAU, upper: TAU });
+/// assert_eq!(v.count(), 2);
+/// assert_eq!(v.get(0), Some(1.0 - TAU));
+/// assert_eq!(v.get(1), Some(1.0));
+/// assert_eq!(v.get(2), None);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TurnVariants {
+    first: f64,
+    count: usize,
+}
+
+impl TurnVariants {
+    /// The variants of `value` within `limits`.
+    ///
+    /// ```
+    /// use chain::JointLimits;
+    /// use chain::turns::TurnVariants;
+    /// let narrow = JointLimits { lower: 2.0, upper: 3.0 };
+    /// assert_eq!(TurnVariants::of(0.0, narrow).count(), 0);
+    /// ```
+    #[must_use]
+    pub fn of(value: f64, limits: JointLimits) -> Self {
+        if !limits.lower.is_finite() || !limits.upper.is_finite() || !value.is_finite() {
+            return Self {
+                first: value,
+                count: usize::from(limits.contains(value)),
+            };
+        }
+        let mut first = value + TAU * ((limits.lower - value) / TAU).ceil();
+        // The product can round across the bound; step back inside.
+        if first < limits.lower {
+            first += TAU;
+        }
+        let mut count = 0;
+        while limits.contains(first + TAU * count as f64) {
+            count += 1;
+        }
+        Self { first, count }
+    }
+
+    /// How many variants lie within the limits.
+    ///
+    /// ```
+    /// use chain::JointLimits;
+    /// use chain::turns::TurnVariants;
+    /// let one_turn = JointLimits { lower: -3.2, upper: 3.2 };
+    /// assert_eq!(TurnVariants::of(0.0, one_turn).count(), 1);
+    /// ```
+    #[must_use]
+    pub const fn count(&self) -> usize {
+        self.count
+    }
+
+    /// The `k`-th variant (smallest first), `None` beyond [`TurnVariants::count`].
+    ///
+    /// ```
+    /// use chain::JointLimits;
+    /// use chain::turns::TurnVariants;
+    /// let v = TurnVariants::of(0.0, JointLimits { lower: -1.0, upper: 1.0 });
+    /// assert_eq!((v.get(0), v.get(1)), (Some(0.0), None));
+    /// ```
+    #[must_use]
+    pub fn get(&self, k: usize) -> Option<f64> {
+        (k < self.count).then_some(self.first + TAU * k as f64)
+    }
+}
+
+/// How many joint vectors [`for_each_turn`] visits: the product of every joint's
+/// [`TurnVariants::count`] (0 when some joint has no variant within its limits).
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::turn_count;
+/// use std::f64::consts::TAU;
+/// let ur = [JointLimits { lower: -TAU, upper: TAU }; 6];
+/// assert_eq!(turn_count(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6], &ur), 64);
+/// ```
+#[must_use]
+pub fn turn_count(joints: &[f64], limits: &[JointLimits]) -> usize {
+    joints
+        .iter()
+        .zip(limits)
+        .map(|(&q, &l)| TurnVariants::of(q, l).count())
+        .product()
+}
+
+/// Calls `visit` with every combination of the joints' 2π variants within the limits (the
+/// first joint's variant changing fastest), each written into `scratch`, which must be at
+/// least as long as the joint vector (it visits nothing otherwise). Joints with an open bound
+/// keep their value.
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::for_each_turn;
+/// use std::f64::consts::TAU;
+/// let limits = [JointLimits { lower: -TAU, upper: TAU }, JointLimits { lower: -1.0, upper: 1.0 }];
+/// let mut seen = Vec::new();
+/// let mut scratch = [0.0; 2];
+/// for_each_turn(&[1.0, 0.5], &limits, &mut scratch, |q| seen.push([q[0], q[1]]));
+/// assert_eq!(seen, [[1.0 - TAU, 0.5], [1.0, 0.5]]);
+/// ```
+pub fn for_each_turn(
+    joints: &[f64],
+    limits: &[JointLimits],
+    scratch: &mut [f64],
+    mut visit: impl FnMut(&[f64]),
+) {
+    let n = joints.len().min(limits.len());
+    let Some(out) = scratch.get_mut(..n) else {
+        return;
+    };
+    let total = turn_count(joints, limits);
+    for index in 0..total {
+        let mut rest = index;
+        for ((slot, &q), &l) in out.iter_mut().zip(joints).zip(limits) {
+            let variants = TurnVariants::of(q, l);
+            // `total > 0` means every count is at least 1.
+            *slot = variants.get(rest % variants.count()).unwrap_or(q);
+            rest /= variants.count();
+        }
+        visit(out);
+    }
+}
+
+/// The 2π variant of `value` within `limits` nearest `target`; `value` itself when no
+/// variant fits (the caller's limit test then rejects it). With both bounds open it is the
+/// variant nearest `target` of all.
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::nearest_turn;
+/// use std::f64::consts::TAU;
+/// let l = JointLimits { lower: -TAU, upper: TAU };
+/// assert!((nearest_turn(-0.2, 6.0, l) - (TAU - 0.2)).abs() < 1e-15);
+/// assert_eq!(nearest_turn(-0.2, 0.0, l), -0.2);
+/// // 0.2 + 2π would be nearer 6.5, but lies beyond the limit.
+/// assert_eq!(nearest_turn(0.2, 6.5, l), 0.2);
+/// ```
+#[must_use]
+pub fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
+    if !value.is_finite() {
+        return value;
+    }
+    let wanted = if target.is_finite() {
+        ((target - value) / TAU).round()
+    } else {
+        0.0
+    };
+    let lowest = if limits.lower.is_finite() {
+        ((limits.lower - value) / TAU).ceil()
+    } else {
+        f64::NEG_INFINITY
+    };
+    let highest = if limits.upper.is_finite() {
+        ((limits.upper - value) / TAU).floor()
+    } else {
+        f64::INFINITY
+    };
+    if lowest > highest {
+        return value;
+    }
+    let k = wanted.clamp(lowest, highest);
+    let candidate = value + TAU * k;
+    if limits.contains(candidate) {
+        return candidate;
+    }
+    // Rounding put the candidate across a bound; its neighbour inward is the variant.
+    [candidate + TAU, candidate - TAU]
+        .into_iter()
+        .find(|&c| limits.contains(c))
+        .unwrap_or(value)
+}
+
+/// Moves every joint into its limits by whole turns (a value already inside stays; one
+/// outside takes its nearest variant inside). Returns whether all now lie within the limits;
+/// a joint with no variant inside keeps its value.
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::into_limits;
+/// use std::f64::consts::TAU;
+/// let l = [JointLimits { lower: 0.0, upper: TAU }; 2];
+/// let mut q = [-0.5, 1.0];
+/// assert!(into_limits(&mut q, &l));
+/// assert!((q[0] - (TAU - 0.5)).abs() < 1e-15 && q[1] == 1.0);
+/// ```
+pub fn into_limits(joints: &mut [f64], limits: &[JointLimits]) -> bool {
+    let mut all_inside = true;
+    for (q, &l) in joints.iter_mut().zip(limits) {
+        *q = nearest_turn(*q, *q, l);
+        all_inside &= l.contains(*q);
+    }
+    all_inside
+}
+
+/// The weighted squared joint distance `Σ wᵢ (aᵢ − bᵢ)²`.
+///
+/// ```
+/// use chain::turns::weighted_distance;
+/// assert_eq!(weighted_distance(&[1.0, 2.0], &[0.0, 0.0], &[1.0, 0.5]), 3.0);
+/// ```
+#[must_use]
+pub fn weighted_distance(a: &[f64], b: &[f64], weights: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .zip(weights)
+        .map(|((x, y), w)| w * (x - y) * (x - y))
+        .sum()
+}
+
+/// Moves every joint to its 2π variant within the limits nearest the seed's value of that
+/// joint (see [`nearest_turn`]).
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::nearest_turns;
+/// use std::f64::consts::TAU;
+/// let l = [JointLimits { lower: -TAU, upper: TAU }; 2];
+/// let mut q = [-0.5, -0.5];
+/// nearest_turns(&mut q, &[6.0, 0.0], &l);
+/// assert!((q[0] - (TAU - 0.5)).abs() < 1e-15 && q[1] == -0.5);
+/// ```
+pub fn nearest_turns(joints: &mut [f64], seed: &[f64], limits: &[JointLimits]) {
+    for ((q, &s), &l) in joints.iter_mut().zip(seed).zip(limits) {
+        *q = nearest_turn(*q, s, l);
+    }
+}
+
+/// Of the candidate joint vectors, the one whose nearest 2π variant (per joint, see
+/// [`nearest_turn`]) has the smallest [`weighted_distance`] to `seed`: writes that variant
+/// into `best` and returns the candidate's index and distance; `None` when there is no
+/// candidate. Ties go to the first. Candidates are taken as they are: call it on solutions
+/// already within their limits.
+///
+/// ```
+/// use chain::JointLimits;
+/// use chain::turns::nearest_solution;
+/// use std::f64::consts::TAU;
+/// let l = [JointLimits { lower: -TAU, upper: TAU }; 2];
+/// let candidates = [[2.0, 0.0], [-0.5, 0.1]];
+/// let mut best = [0.0; 2];
+/// let found = nearest_solution(candidates.iter().map(|c| &c[..]), &[6.0, 0.0], &[1.0; 2], &l, &mut best);
+/// assert_eq!(found.map(|(i, _)| i), Some(1));
+/// assert!((best[0] - (TAU - 0.5)).abs() < 1e-15 && best[1] == 0.1);
+/// ```
+pub fn nearest_solution<'a>(
+    candidates: impl IntoIterator<Item = &'a [f64]>,
+    seed: &[f64],
+    weights: &[f64],
+    limits: &[JointLimits],
+    best: &mut [f64],
+) -> Option<(usize, f64)> {
+    let mut found: Option<(usize, f64)> = None;
+    for (index, candidate) in candidates.into_iter().enumerate() {
+        let distance: f64 = candidate
+            .iter()
+            .zip(seed)
+            .zip(weights)
+            .zip(limits)
+            .map(|(((&q, &s), &w), &l)| {
+                let d = nearest_turn(q, s, l) - s;
+                w * d * d
+            })
+            .sum();
+        if found.is_none_or(|(_, d)| distance < d) {
+            found = Some((index, distance));
+            for (((slot, &q), &s), &l) in best.iter_mut().zip(candidate).zip(seed).zip(limits) {
+                *slot = nearest_turn(q, s, l);
+            }
+        }
+    }
+    found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    const UR: JointLimits = JointLimits {
+        lower: -TAU,
+        upper: TAU,
+    };
+
+    fn limits() -> impl Strategy<Value = JointLimits> {
+        (-10.0..10.0f64, 0.0..15.0f64).prop_map(|(lower, width)| JointLimits {
+            lower,
+            upper: lower + width,
+        })
+    }
+
+    /// Whether `a` is `b` plus a whole number of turns (to rounding).
+    fn same_angle(a: f64, b: f64) -> bool {
+        let k = ((a - b) / TAU).round();
+        (a - b - TAU * k).abs() < 1e-12
+    }
+
+    proptest! {
+        #[test]
+        fn variants_are_every_turn_inside_and_only_those(v in -20.0..20.0f64, l in limits()) {
+            let variants = TurnVariants::of(v, l);
+            for k in 0..variants.count() {
+                let x = variants.get(k).unwrap();
+                prop_assert!(l.contains(x) && same_angle(x, v));
+            }
+            // Every variant inside is listed: the one below the first and above the last are out.
+            match (variants.get(0), variants.count().checked_sub(1).and_then(|k| variants.get(k))) {
+                (Some(first), Some(last)) => {
+                    prop_assert!(!l.contains(first - TAU) && !l.contains(last + TAU));
+                }
+                _ => prop_assert!((-40..40).all(|k| !l.contains(v + TAU * f64::from(k)))),
+            }
+        }
+
+        #[test]
+        fn nearest_turn_is_the_closest_listed_variant(v in -20.0..20.0f64, t in -20.0..20.0f64, l in limits()) {
+            let near = nearest_turn(v, t, l);
+            let variants = TurnVariants::of(v, l);
+            if variants.count() == 0 {
+                prop_assert_eq!(near, v);
+            } else {
+                prop_assert!(l.contains(near) && same_angle(near, v));
+                for k in 0..variants.count() {
+                    prop_assert!((near - t).abs() <= (variants.get(k).unwrap() - t).abs() + 1e-12);
+                }
+            }
+        }
+
+        #[test]
+        fn into_limits_keeps_values_inside_and_reports_misses(q in prop::array::uniform3(-20.0..20.0f64), l in prop::array::uniform3(limits())) {
+            let mut moved = q;
+            let all = into_limits(&mut moved, &l);
+            prop_assert_eq!(all, within_limits(&moved, &l));
+            for i in 0..3 {
+                if l[i].contains(q[i]) {
+                    prop_assert_eq!(moved[i], q[i]);
+                }
+                prop_assert!(same_angle(moved[i], q[i]));
+                prop_assert_eq!(l[i].contains(moved[i]), TurnVariants::of(q[i], l[i]).count() > 0);
+            }
+        }
+
+        #[test]
+        fn every_visited_vector_is_distinct_inside_and_counted(q in prop::array::uniform3(-7.0..7.0f64)) {
+            let l = [UR, JointLimits { lower: -1.0, upper: 1.0 }, JointLimits { lower: -9.0, upper: 9.0 }];
+            let mut seen: Vec<[f64; 3]> = Vec::new();
+            let mut scratch = [0.0; 3];
+            for_each_turn(&q, &l, &mut scratch, |v| seen.push([v[0], v[1], v[2]]));
+            prop_assert_eq!(seen.len(), turn_count(&q, &l));
+            for (i, v) in seen.iter().enumerate() {
+                prop_assert!(within_limits(v, &l));
+                prop_assert!((0..3).all(|j| same_angle(v[j], q[j])));
+                prop_assert!(seen[..i].iter().all(|w| w != v));
+            }
+        }
+
+        #[test]
+        fn nearest_solution_beats_every_variant_of_every_candidate(
+            c in prop::collection::vec(prop::array::uniform2(-TAU..TAU), 1..5),
+            seed in prop::array::uniform2(-7.0..7.0f64),
+        ) {
+            let l = [UR; 2];
+            let w = [1.0, 0.5];
+            let mut best = [0.0; 2];
+            let (index, distance) =
+                nearest_solution(c.iter().map(|v| &v[..]), &seed, &w, &l, &mut best).unwrap();
+            prop_assert!((weighted_distance(&best, &seed, &w) - distance).abs() < 1e-12);
+            prop_assert!((0..2).all(|j| same_angle(best[j], c[index][j])));
+            let mut scratch = [0.0; 2];
+            for candidate in &c {
+                for_each_turn(candidate, &l, &mut scratch, |v| {
+                    assert!(weighted_distance(v, &seed, &w) >= distance - 1e-12);
+                });
+            }
+        }
+    }
+
+    #[test]
+    fn open_bounds_list_the_value_and_reach_every_variant() {
+        let open = JointLimits {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+        };
+        assert_eq!(TurnVariants::of(0.3, open).count(), 1);
+        assert_eq!(TurnVariants::of(0.3, open).get(0), Some(0.3));
+        assert!((nearest_turn(0.3, 100.0, open) - (0.3 + 16.0 * TAU)).abs() < 1e-12);
+        let half = JointLimits {
+            lower: f64::NEG_INFINITY,
+            upper: 0.0,
+        };
+        assert!((nearest_turn(0.3, 100.0, half) - (0.3 - TAU)).abs() < 1e-15);
+        assert!(nearest_turn(f64::NAN, 0.0, UR).is_nan());
+    }
+
+    #[test]
+    fn a_short_scratch_visits_nothing() {
+        let mut visits = 0;
+        for_each_turn(&[0.0, 0.0], &[UR; 2], &mut [0.0; 1], |_| visits += 1);
+        assert_eq!(visits, 0);
+    }
+}
