@@ -238,8 +238,10 @@ pub fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
 pub fn into_limits(joints: &mut [f64], limits: &[JointLimits]) -> bool {
     let mut all_inside = true;
     for (q, &l) in joints.iter_mut().zip(limits) {
-        *q = nearest_turn(*q, *q, l);
-        all_inside &= l.contains(*q);
+        if !l.contains(*q) {
+            *q = nearest_turn(*q, *q, l);
+            all_inside &= l.contains(*q);
+        }
     }
     all_inside
 }
