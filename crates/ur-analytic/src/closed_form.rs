@@ -16,20 +16,11 @@ use core::f64::consts::PI;
 
 use dq_core::{Quaternion, UnitDualQuaternion, atan2, sin_cos};
 
+use crate::pose_terms::{PoseTerms, WRIST_SINGULAR, unit2};
+
 use crate::{
     Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry, wrap_angle,
 };
-
-/// |sin(θ5/2)| or |cos(θ5/2)| below this is a wrist singularity: θ6 is then ill-conditioned
-/// beyond 1e-6 rad (its error is about ε / |sin θ5|), so it is taken from the caller.
-pub const WRIST_SINGULAR: f64 = 1e-10;
-
-/// Slack, in units of the arm's size, on the two reach conditions (wrist centre outside the
-/// shoulder cylinder; wrist-1 centre within the elbow's annulus). A pose's coordinates carry a
-/// rounding error of a few ulp of the arm's size, so a pose that sits exactly on one of these
-/// boundaries can land slightly outside it; within this slack it is solved with the merged
-/// root, and its residual stays at the size of the slack (≈ 5e-14 of the reach).
-const LENGTH_SLACK: f64 = 256.0 * f64::EPSILON;
 
 /// Relative reach miss (in units of the arm's size) up to which a branch is still handed to
 /// the solver's polish; see the elbow step of [`solve_dh`]. A pose that far outside a
@@ -73,8 +64,8 @@ pub(crate) fn solve_dh_with_near_miss(
     theta6_if_singular: f64,
     near_miss: f64,
 ) -> IkSolutions {
-    // Filled in place by one call, here where it is returned: a list built inside the solver
-    // and returned from there was copied once more on the way out (measured).
+    // Filled in place by one call, here where it is returned, so that the list is built in
+    // the caller's return slot rather than built inside and copied out.
     let mut out = IkSolutions::new();
     solve_into_empty(geometry, pose, theta6_if_singular, near_miss, &mut out);
     out
@@ -82,7 +73,7 @@ pub(crate) fn solve_dh_with_near_miss(
 
 /// [`solve_dh`] into a list the caller keeps, for loops that solve pose after pose into
 /// one buffer: `out` is emptied, then filled, with the same answers as [`solve_dh`] gives.
-/// Nothing is returned, so the 544-byte list is not moved on the way out.
+/// Nothing is returned, so the list (eight solutions wide) is not moved on the way out.
 ///
 /// ```
 /// use ur_analytic::{solve_dh, solve_dh_into, IkSolution, IkSolutions, UrGeometry, UrSolver};
@@ -204,71 +195,7 @@ pub(crate) fn solve_dh_at_theta1(
     out
 }
 
-/// What every shoulder branch of one pose shares.
-#[derive(Clone, Copy)]
-pub(crate) struct PoseTerms {
-    pub(crate) geometry: UrGeometry,
-    /// The pose's rotation and its first two columns.
-    pub(crate) r: Quaternion,
-    pub(crate) n: [f64; 3],
-    pub(crate) o: [f64; 3],
-    /// The wrist centre (frame-5 origin).
-    pub(crate) p05: [f64; 3],
-    /// The arm's size and the rounding slack of its reach conditions (metres).
-    pub(crate) scale: f64,
-    pub(crate) slack: f64,
-    pub(crate) near_miss: f64,
-    pub(crate) theta6_if_singular: f64,
-}
-
 impl PoseTerms {
-    /// The shared terms, or `None` for a non-finite pose or hint.
-    pub(crate) fn new(
-        geometry: &UrGeometry,
-        pose: &UnitDualQuaternion,
-        theta6_if_singular: f64,
-        near_miss: f64,
-    ) -> Option<Self> {
-        let r = pose.rotation();
-        let p = pose.translation();
-        let coefficients = [r.w, r.x, r.y, r.z, p[0], p[1], p[2]];
-        if !coefficients.iter().all(|c| c.is_finite()) || !theta6_if_singular.is_finite() {
-            return None;
-        }
-        let g = geometry;
-        // Columns x6 (n), y6 (o), z6 (a) of the rotation matrix.
-        let (w, x, y, z) = (r.w, r.x, r.y, r.z);
-        let n = [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y + w * z),
-            2.0 * (x * z - w * y),
-        ];
-        let o = [
-            2.0 * (x * y - w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z + w * x),
-        ];
-        let a = [
-            2.0 * (x * z + w * y),
-            2.0 * (y * z - w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ];
-        let p05 = [p[0] - g.d6 * a[0], p[1] - g.d6 * a[1], p[2] - g.d6 * a[2]];
-        let scale = g.to_array().iter().map(|v| v.abs()).sum::<f64>();
-        let slack = LENGTH_SLACK * (scale + p[0].abs() + p[1].abs() + p[2].abs());
-        Some(Self {
-            geometry: *g,
-            r,
-            n,
-            o,
-            p05,
-            scale,
-            slack,
-            near_miss,
-            theta6_if_singular,
-        })
-    }
-
     /// Pushes the solutions of one shoulder branch: θ1 given by its (cos, sin) and the
     /// wrist centre's x in the arm plane `k` (= x1 · p05).
     #[allow(clippy::too_many_arguments)]
@@ -482,9 +409,77 @@ impl PlanarReach {
     }
 }
 
-/// `(a, b) / |(a, b)|`.
-#[inline(always)]
-fn unit2(a: f64, b: f64) -> (f64, f64) {
-    let inv = 1.0 / (a * a + b * b).sqrt();
-    (a * inv, b * inv)
+#[cfg(test)]
+mod tests {
+    use super::NEAR_MISS;
+    use crate::pose_terms::PoseTerms;
+    use crate::regular::solve_regular;
+    use crate::{IkSolutions, UrGeometry, UrSolver};
+    use rand::{RngExt, SeedableRng};
+    use rand_pcg::Pcg64;
+
+    /// The regular path and the branch-by-branch path are two codings of the same
+    /// equations: on random joints of all nine models they must give the same solutions
+    /// (branches, order, joints to rounding), and the regular one must serve nearly all poses.
+    #[test]
+    fn regular_path_agrees_with_the_branch_by_branch_path() {
+        let mut rng = Pcg64::seed_from_u64(7);
+        let mut unit = || rng.random::<f64>();
+        for (name, geometry) in UrGeometry::MODELS {
+            let solver = UrSolver::new(geometry).unwrap();
+            let (mut regular, trials) = (0, 20_000);
+            for _ in 0..trials {
+                let q: [f64; 6] = core::array::from_fn(|_| (2.0 * unit() - 1.0) * 3.2);
+                let pose = solver.fk(&q);
+                let terms = PoseTerms::new(&geometry, &pose, 0.0, NEAR_MISS).unwrap();
+                let (mut fast, mut slow) = (IkSolutions::new(), IkSolutions::new());
+                terms.solve_by_branches(&mut slow);
+                if !solve_regular(terms, &mut fast) {
+                    assert!(fast.is_empty());
+                    continue;
+                }
+                regular += 1;
+                assert_eq!(fast.len(), slow.len(), "{name} {q:?}");
+                assert_eq!(fast.unreachable(), slow.unreachable());
+                for (a, b) in fast.iter().zip(slow.iter()) {
+                    assert_eq!((a.branch, a.singularity), (b.branch, b.singularity));
+                    // Each reproduces the pose; the two agree to rounding, amplified near the
+                    // elbow and wrist singularities (the Jacobian's determinant is
+                    // proportional to sin θ3 · sin θ5).
+                    let (dt, dr) = solver.fk(&a.joints).distance(pose);
+                    assert!(dt.max(dr) < 1e-12, "{name} {q:?}: residual {dt:e} {dr:e}");
+                    let conditioning = (a.joints[2].sin() * a.joints[4].sin()).abs();
+                    let bound = 1e-12 + 1e-14 / conditioning;
+                    for (x, y) in a.joints.iter().zip(b.joints) {
+                        let gap = crate::wrap_angle(x - y).abs();
+                        assert!(
+                            gap < bound,
+                            "{name} {q:?}: {:?} vs {:?}",
+                            a.joints,
+                            b.joints
+                        );
+                    }
+                }
+            }
+            assert!(
+                regular * 100 >= trials * 99,
+                "{name}: {regular} of {trials} regular"
+            );
+        }
+    }
+
+    #[test]
+    fn special_poses_leave_the_regular_path() {
+        let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+        // Wrist singular (θ5 = 0), elbow stretched (θ3 = 0), both exactly.
+        for q in [
+            [0.3, -1.0, 1.2, 0.4, 0.0, 0.5],
+            [0.3, -1.0, 0.0, 0.4, 0.9, 0.5],
+        ] {
+            let terms = PoseTerms::new(&UrGeometry::UR5, &solver.fk(&q), 0.0, NEAR_MISS).unwrap();
+            let mut out = IkSolutions::new();
+            assert!(!solve_regular(terms, &mut out));
+            assert!(out.is_empty());
+        }
+    }
 }

@@ -318,7 +318,7 @@ impl UrSolver {
 
         let ideal = UrSolver::from_parts(geometry, base_to_dh, dh_to_tip, map, limits, None)?;
         let deviation = probe_configurations()
-            .map(|q| crate::solver::residual(&ideal.fk(&q), &fk6(chain, &q)))
+            .map(|q| crate::residual::residual(&ideal.fk(&q), &fk6(chain, &q)))
             .fold(0.0, f64::max);
         check.distance(
             "the ideal UR model reproducing the chain's forward kinematics",

@@ -6,7 +6,7 @@ use chain::Chain;
 use dq_core::UnitDualQuaternion;
 use nalgebra::{Matrix6, Vector6};
 
-use crate::solver::residual;
+use crate::residual::residual;
 
 /// Trial steps at most. From a closed-form start on an exact arm two or three reach
 /// rounding; a calibrated arm near a wrist singularity, where the ideal start is a few

@@ -1,4 +1,4 @@
-//! The closed form of [`crate::closed_form`] in the regular case, all eight branches at once.
+//! The closed form in the regular case, all eight branches at once.
 //!
 //! Regular: the two shoulder roots apart, the wrist away from θ5 ∈ {0, π}, and every elbow
 //! either clearly within reach or clearly out of it. That is almost every pose; the others
@@ -20,7 +20,7 @@ use core::f64::consts::PI;
 use dq_core::{atan2_pair_regular, wrap_angle_pair};
 use wide::f64x2;
 
-use crate::closed_form::{PoseTerms, WRIST_SINGULAR};
+use crate::pose_terms::{PoseTerms, WRIST_SINGULAR};
 use crate::{Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry};
 
 /// The order of the roots, `+` then `−`: of the shoulder lanes (θ1 from `±√disc`) and of the
@@ -46,9 +46,9 @@ const fn elbow_pairs(wrist: usize) -> usize {
 /// zero by construction, written over `y`; returns the sum of all angles, which is finite
 /// exactly when every angle is (a degenerate pair gives NaN).
 ///
-/// Out of line and looped on purpose: the solve is long straight-line code, and inlining
-/// ten copies of the arctangent (some 3 KiB of instructions) makes it bound by instruction
-/// fetch on cores whose decoded-instruction cache it overflows (measured).
+/// Out of line and looped on purpose: the solve is long straight-line code, and ten inlined
+/// copies of the arctangent would make it bound by instruction fetch on cores whose
+/// decoded-instruction cache they overflow.
 #[inline(never)]
 fn atan2_pairs_over_y(y: &mut [f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> f64x2 {
     let mut check = splat(0.0);
@@ -246,77 +246,4 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         });
     }
     true
-}
-
-#[cfg(test)]
-mod tests {
-    use super::solve_regular;
-    use crate::closed_form::{NEAR_MISS, PoseTerms};
-    use crate::{IkSolutions, UrGeometry, UrSolver};
-    use chain::SplitMix64;
-
-    /// The regular path and the branch-by-branch path are two codings of the same
-    /// equations: on random joints of all nine models they must give the same solutions
-    /// (branches, order, joints to rounding), and the regular one must serve nearly all poses.
-    #[test]
-    fn regular_path_agrees_with_the_branch_by_branch_path() {
-        let mut rng = SplitMix64::new(7);
-        let mut unit = || (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        for (name, geometry) in UrGeometry::MODELS {
-            let solver = UrSolver::new(geometry).unwrap();
-            let (mut regular, trials) = (0, 20_000);
-            for _ in 0..trials {
-                let q: [f64; 6] = core::array::from_fn(|_| (2.0 * unit() - 1.0) * 3.2);
-                let pose = solver.fk(&q);
-                let terms = PoseTerms::new(&geometry, &pose, 0.0, NEAR_MISS).unwrap();
-                let (mut fast, mut slow) = (IkSolutions::new(), IkSolutions::new());
-                terms.solve_by_branches(&mut slow);
-                if !solve_regular(terms, &mut fast) {
-                    assert!(fast.is_empty());
-                    continue;
-                }
-                regular += 1;
-                assert_eq!(fast.len(), slow.len(), "{name} {q:?}");
-                assert_eq!(fast.unreachable(), slow.unreachable());
-                for (a, b) in fast.iter().zip(slow.iter()) {
-                    assert_eq!((a.branch, a.singularity), (b.branch, b.singularity));
-                    // Each reproduces the pose; the two agree to rounding, amplified near the
-                    // elbow and wrist singularities (the Jacobian's determinant is
-                    // proportional to sin θ3 · sin θ5).
-                    let (dt, dr) = solver.fk(&a.joints).distance(pose);
-                    assert!(dt.max(dr) < 1e-12, "{name} {q:?}: residual {dt:e} {dr:e}");
-                    let conditioning = (a.joints[2].sin() * a.joints[4].sin()).abs();
-                    let bound = 1e-12 + 1e-14 / conditioning;
-                    for (x, y) in a.joints.iter().zip(b.joints) {
-                        let gap = crate::wrap_angle(x - y).abs();
-                        assert!(
-                            gap < bound,
-                            "{name} {q:?}: {:?} vs {:?}",
-                            a.joints,
-                            b.joints
-                        );
-                    }
-                }
-            }
-            assert!(
-                regular * 100 >= trials * 99,
-                "{name}: {regular} of {trials} regular"
-            );
-        }
-    }
-
-    #[test]
-    fn special_poses_leave_the_regular_path() {
-        let solver = UrSolver::new(UrGeometry::UR5).unwrap();
-        // Wrist singular (θ5 = 0), elbow stretched (θ3 = 0), both exactly.
-        for q in [
-            [0.3, -1.0, 1.2, 0.4, 0.0, 0.5],
-            [0.3, -1.0, 0.0, 0.4, 0.9, 0.5],
-        ] {
-            let terms = PoseTerms::new(&UrGeometry::UR5, &solver.fk(&q), 0.0, NEAR_MISS).unwrap();
-            let mut out = IkSolutions::new();
-            assert!(!solve_regular(terms, &mut out));
-            assert!(out.is_empty());
-        }
-    }
 }

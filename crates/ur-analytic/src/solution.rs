@@ -345,16 +345,7 @@ impl IkSolutions {
     }
 
     /// Appends a solution; returns `false` (and drops it) when all eight places are taken.
-    ///
-    /// ```
-    /// use ur_analytic::{IkSolutions, UrGeometry, UrSolver};
-    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
-    /// let one = *solver.solve(&solver.fk(&[0.3; 6])).iter().next().unwrap();
-    /// let mut list = IkSolutions::new();
-    /// assert!(list.push(one));
-    /// assert_eq!(list.len(), 1);
-    /// ```
-    pub fn push(&mut self, solution: IkSolution) -> bool {
+    pub(crate) fn push(&mut self, solution: IkSolution) -> bool {
         if self.len == MAX_SOLUTIONS {
             return false;
         }
@@ -375,14 +366,7 @@ impl IkSolutions {
     }
 
     /// Records why the list is empty (kept only while it is empty).
-    ///
-    /// ```
-    /// use ur_analytic::{IkSolutions, Unreachable};
-    /// let mut s = IkSolutions::new();
-    /// s.set_unreachable(Unreachable::OutsideJointLimits);
-    /// assert_eq!(s.unreachable(), Some(Unreachable::OutsideJointLimits));
-    /// ```
-    pub fn set_unreachable(&mut self, reason: Unreachable) {
+    pub(crate) fn set_unreachable(&mut self, reason: Unreachable) {
         if self.len == 0 {
             self.reason = reason;
             self.has_reason = true;
@@ -437,13 +421,24 @@ impl IkSolutions {
         &self.items[..self.len]
     }
 
-    /// The solutions, mutably (for mapping angles or filling residuals in place).
+    /// Orders the solutions by `compare` (stable); the solutions themselves are unchanged.
     ///
     /// ```
-    /// use ur_analytic::IkSolutions;
-    /// assert!(IkSolutions::new().as_mut_slice().is_empty());
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let mut sols = solver.solve(&solver.fk(&[0.1, -1.2, 1.3, -0.4, 0.5, 0.6]));
+    /// sols.sort_by(|a, b| a.joints[0].total_cmp(&b.joints[0]));
+    /// assert!(sols.as_slice().windows(2).all(|w| w[0].joints[0] <= w[1].joints[0]));
     /// ```
-    pub fn as_mut_slice(&mut self) -> &mut [IkSolution] {
+    pub fn sort_by(
+        &mut self,
+        compare: impl FnMut(&IkSolution, &IkSolution) -> core::cmp::Ordering,
+    ) {
+        self.items[..self.len].sort_by(compare);
+    }
+
+    /// The solutions, mutably (for mapping angles or filling residuals in place).
+    pub(crate) fn as_mut_slice(&mut self) -> &mut [IkSolution] {
         &mut self.items[..self.len]
     }
 

@@ -7,11 +7,12 @@ use crate::closed_form::{
     solve_dh_at_theta1, solve_dh_into_with_near_miss, solve_dh_with_near_miss,
 };
 use crate::refine::newton;
+use crate::residual::residual;
 use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, wrap_angle};
 
 /// Exact-path answers whose residual exceeds this get a Newton polish on the ideal chain.
 /// Only answers that sit on a reach boundary within the closed form's slack (stacked
-/// singularities) ever do; on random poses the closed form alone is at 4e-15.
+/// singularities) ever do: elsewhere the closed form is exact to rounding, far below this.
 const POLISH_ABOVE: f64 = 1e-13;
 
 /// An answer is returned only if it reproduces the pose to this (metres / radians). The
@@ -447,19 +448,54 @@ impl UrSolver {
         seed: &[f64; 6],
         weights: &[f64; 6],
     ) -> Option<IkSolution> {
-        let sols = self.solve_seeded(pose, seed);
+        let sols = self.nearest_in(&self.solve_seeded(pose, seed), seed, weights);
+        sols.iter().next().copied()
+    }
+
+    /// Of `solutions` (answers of this solver), the one nearest `seed` as in
+    /// [`UrSolver::nearest`], as a list of one; empty, with the list's reason, when the list
+    /// is empty.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let q = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
+    /// let mut sols = solver.solve(&solver.fk(&q));
+    /// sols.retain(|s| s.joints[2] < 0.0); // q's elbow branch removed
+    /// let one = solver.nearest_in(&sols, &q, &[1.0; 6]);
+    /// assert_eq!(one.len(), 1);
+    /// assert!(one.iter().all(|s| s.joints[2] < 0.0));
+    /// ```
+    #[must_use]
+    pub fn nearest_in(
+        &self,
+        solutions: &IkSolutions,
+        seed: &[f64; 6],
+        weights: &[f64; 6],
+    ) -> IkSolutions {
         let mut best = [0.0; 6];
-        let (index, _) = turns::nearest_solution(
-            sols.iter().map(|s| &s.joints[..]),
+        let found = turns::nearest_solution(
+            solutions.iter().map(|s| &s.joints[..]),
             seed,
             weights,
             &self.limits,
             &mut best,
-        )?;
-        Some(IkSolution {
-            joints: best,
-            ..sols.as_slice()[index]
-        })
+        );
+        let mut out = IkSolutions::new();
+        match found {
+            Some((index, _)) => {
+                out.push(IkSolution {
+                    joints: best,
+                    ..solutions.as_slice()[index]
+                });
+            }
+            None => {
+                if let Some(reason) = solutions.unreachable() {
+                    out.set_unreachable(reason);
+                }
+            }
+        }
+        out
     }
 
     /// Every 2π variant of every solution inside the joint limits (a UR joint spans ±2π, so a
@@ -506,12 +542,6 @@ impl UrSolver {
             refine_on,
         })
     }
-}
-
-/// The larger of the translation error and the rotation angle between two poses.
-pub(crate) fn residual(a: &UnitDualQuaternion, b: &UnitDualQuaternion) -> f64 {
-    let (angle, distance) = a.distance(*b);
-    angle.max(distance)
 }
 
 /// FK of a six-joint chain from a fixed-size vector (the length always matches).

@@ -240,12 +240,26 @@ fn arms_that_are_not_ur_shaped_say_which_condition_fails() {
         err.to_string().contains("intersecting") || err.to_string().contains("reproducing"),
         "{err}"
     );
-    let short = Chain::from_urdf_str(
+    // Ending at the last moving link keeps all six joints: still the tilted elbow.
+    let to_wrist_3 = Chain::from_urdf_str(
         &ur_urdf(&UrGeometry::UR5, &bent),
         Some("base"),
         Some("wrist_3_link"),
-    );
-    if let Ok(c) = short {
-        let _ = UrSolver::from_chain(&c);
-    }
+    )
+    .unwrap();
+    assert!(matches!(
+        UrSolver::from_chain(&to_wrist_3),
+        Err(UrError::NotUrShaped { condition, .. }) if condition.contains("elbow_joint")
+    ));
+    // Ending one link earlier leaves five joints: not a UR arm at all.
+    let five = Chain::from_urdf_str(
+        &ur_urdf(&UrGeometry::UR5, &[([0.0; 3], [0.0; 3]); 6]),
+        Some("base"),
+        Some("wrist_2_link"),
+    )
+    .unwrap();
+    assert!(matches!(
+        UrSolver::from_chain(&five),
+        Err(UrError::WrongJoints(_))
+    ));
 }

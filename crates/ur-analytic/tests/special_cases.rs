@@ -5,7 +5,8 @@ mod common;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use common::{
-    Rng, closest, conditioned_bound, generic_joints, joint_gap, min_pairwise_gap, recovery_bound,
+    Rng, closest, conditioned_bound, generic_joints, generic_joints_with_elbow, joint_gap,
+    min_pairwise_gap, recovery_bound,
 };
 use dq_core::{Quaternion, UnitDualQuaternion};
 use ur_analytic::{IkSolutions, Unreachable, UrGeometry, UrSolver, solve_dh, solve_dh_into};
@@ -161,8 +162,7 @@ fn elbow_stretched_and_folded() {
         let solver = UrSolver::new(g).unwrap();
         for theta3 in [0.0, PI] {
             for _ in 0..200 {
-                let mut q = generic_joints(&mut rng, &g);
-                q[2] = theta3;
+                let q = generic_joints_with_elbow(&mut rng, &g, theta3);
                 let pose = solver.fk(&q);
                 let sols = solver.solve_seeded(&pose, &q);
                 assert_reproduces(&sols, name);

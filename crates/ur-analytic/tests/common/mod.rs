@@ -3,22 +3,21 @@
 
 use std::f64::consts::PI;
 
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+
 use ur_analytic::{IkSolution, IkSolutions, UrGeometry, wrap_angle};
 
-/// A small deterministic generator (xorshift64*), so every run tests the same vectors.
-pub struct Rng(u64);
+/// The tests' seeded generator (`rand_pcg`), so every run tests the same vectors.
+pub struct Rng(Pcg64);
 
 impl Rng {
     pub fn new(seed: u64) -> Self {
-        Self(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+        Self(Pcg64::seed_from_u64(seed))
     }
     /// Uniform in [0, 1).
     pub fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
-        bits as f64 / (1u64 << 53) as f64
+        self.0.random::<f64>()
     }
     /// Uniform in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
@@ -95,6 +94,19 @@ pub fn generic_joints_with_margin(rng: &mut Rng, g: &UrGeometry, margin: f64) ->
         let h = g.a2 * q[1].cos() + g.a3 * (q[1] + q[2]).cos() + g.d5 * (q[1] + q[2] + q[3]).sin();
         let reach = g.a2.abs() + g.a3.abs();
         if q[2].sin().abs() > margin && q[4].sin().abs() > margin && (h / reach).abs() > margin {
+            return q;
+        }
+    }
+}
+
+/// Random joints with the elbow at `theta3` and every other singularity at least 0.05 away
+/// (the shoulder distance depends on θ3, so it is checked after θ3 is set).
+pub fn generic_joints_with_elbow(rng: &mut Rng, g: &UrGeometry, theta3: f64) -> [f64; 6] {
+    loop {
+        let mut q = generic_joints(rng, g);
+        q[2] = theta3;
+        let h = g.a2 * q[1].cos() + g.a3 * (q[1] + q[2]).cos() + g.d5 * (q[1] + q[2] + q[3]).sin();
+        if (h / (g.a2.abs() + g.a3.abs())).abs() > 0.05 {
             return q;
         }
     }
