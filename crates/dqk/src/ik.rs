@@ -247,15 +247,9 @@ impl IkTask {
             filter.rejected.clear();
         }
         if options.nearest && self.collision.is_none() {
-            self.closed = match self.solver.nearest(pose, &seed, &[1.0; 6]) {
-                Some(best) => {
-                    let mut one = IkSolutions::new();
-                    one.push(best);
-                    one
-                }
-                // No solution: solve again only to learn why.
-                None => self.solver.solve_seeded(pose, &seed),
-            };
+            self.closed =
+                self.solver
+                    .nearest_in(&self.solver.solve_seeded(pose, &seed), &seed, &[1.0; 6]);
             self.reason = self.closed.unreachable();
             return;
         }
@@ -278,17 +272,7 @@ impl IkTask {
             });
             if options.nearest {
                 // The nearest free solution over every 2π variant within the limits.
-                let best = self
-                    .solver
-                    .all_turns(&self.closed)
-                    .into_iter()
-                    .min_by(|a, b| {
-                        distance2(&a.joints, &seed).total_cmp(&distance2(&b.joints, &seed))
-                    });
-                self.closed = IkSolutions::new();
-                if let Some(best) = best {
-                    self.closed.push(best);
-                }
+                self.closed = self.solver.nearest_in(&self.closed, &seed, &[1.0; 6]);
                 return;
             }
         }
@@ -302,7 +286,7 @@ impl IkTask {
             if options.all_turns {
                 self.turns.sort_by(by_distance);
             } else {
-                self.closed.as_mut_slice().sort_by(by_distance);
+                self.closed.sort_by(by_distance);
             }
         }
     }
