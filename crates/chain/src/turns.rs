@@ -189,21 +189,29 @@ pub fn for_each_turn(
 /// ```
 #[must_use]
 pub fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
+    // The usual case first: the value itself is the variant nearest the target and allowed.
+    if (target - value).abs() < core::f64::consts::PI && limits.contains(value) {
+        return value;
+    }
     if !value.is_finite() {
         return value;
     }
     let wanted = if target.is_finite() {
-        ((target - value) / TAU).round()
+        round((target - value) * (1.0 / TAU))
     } else {
         0.0
     };
     let lowest = if limits.lower.is_finite() {
-        ((limits.lower - value) / TAU).ceil()
+        let x = (limits.lower - value) * (1.0 / TAU);
+        let r = round(x);
+        if r < x { r + 1.0 } else { r }
     } else {
         f64::NEG_INFINITY
     };
     let highest = if limits.upper.is_finite() {
-        ((limits.upper - value) / TAU).floor()
+        let x = (limits.upper - value) * (1.0 / TAU);
+        let r = round(x);
+        if r > x { r - 1.0 } else { r }
     } else {
         f64::INFINITY
     };
@@ -220,6 +228,17 @@ pub fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
         .into_iter()
         .find(|&c| limits.contains(c))
         .unwrap_or(value)
+}
+
+/// `x` rounded to a whole number. Adding and subtracting 1.5·2⁵² rounds below 2⁵¹ without
+/// the library call `f64::round` is on baseline x86-64; the rare larger value takes that call.
+fn round(x: f64) -> f64 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    if x.abs() < 2_251_799_813_685_248.0 {
+        (x + MAGIC) - MAGIC
+    } else {
+        x.round()
+    }
 }
 
 /// Moves every joint into its limits by whole turns (a value already inside stays; one
