@@ -67,7 +67,7 @@ pub(crate) fn solve_dh_with_near_miss(
     // Filled in place by one call, here where it is returned, so that the list is built in
     // the caller's return slot rather than built inside and copied out.
     let mut out = IkSolutions::new();
-    solve_into_empty(geometry, pose, theta6_if_singular, near_miss, &mut out);
+    solve_into_empty::<false>(geometry, pose, theta6_if_singular, near_miss, &mut out);
     out
 }
 
@@ -109,11 +109,27 @@ pub(crate) fn solve_dh_into_with_near_miss(
     out: &mut IkSolutions,
 ) {
     *out = IkSolutions::new();
-    solve_into_empty(geometry, pose, theta6_if_singular, near_miss, out);
+    solve_into_empty::<false>(geometry, pose, theta6_if_singular, near_miss, out);
 }
 
-/// [`solve_dh_with_near_miss`] into the empty `out`.
-fn solve_into_empty(
+/// [`solve_dh_into_with_near_miss`], with the residual bound of every answer of the regular
+/// path filled in (see [`crate::regular`]); answers of the branch-by-branch path keep a `NaN`
+/// residual for the caller to compute.
+#[inline]
+pub(crate) fn solve_dh_checked_into(
+    geometry: &UrGeometry,
+    pose: &UnitDualQuaternion,
+    theta6_if_singular: f64,
+    near_miss: f64,
+    out: &mut IkSolutions,
+) {
+    *out = IkSolutions::new();
+    solve_into_empty::<true>(geometry, pose, theta6_if_singular, near_miss, out);
+}
+
+/// [`solve_dh_with_near_miss`] into the empty `out`; with `CHECK`, the regular path also
+/// bounds every answer's residual.
+fn solve_into_empty<const CHECK: bool>(
     geometry: &UrGeometry,
     pose: &UnitDualQuaternion,
     theta6_if_singular: f64,
@@ -125,7 +141,7 @@ fn solve_into_empty(
         Some(terms) => {
             // By value: the fast path keeps the terms in registers; only the rare fallback
             // needs them in memory.
-            if !crate::regular::solve_regular(terms, out) {
+            if !crate::regular::solve_regular::<CHECK>(terms, out) {
                 terms.solve_by_branches(out);
             }
         }
@@ -434,7 +450,7 @@ mod tests {
                 let terms = PoseTerms::new(&geometry, &pose, 0.0, NEAR_MISS).unwrap();
                 let (mut fast, mut slow) = (IkSolutions::new(), IkSolutions::new());
                 terms.solve_by_branches(&mut slow);
-                if !solve_regular(terms, &mut fast) {
+                if !solve_regular::<false>(terms, &mut fast) {
                     assert!(fast.is_empty());
                     continue;
                 }
@@ -478,7 +494,7 @@ mod tests {
         ] {
             let terms = PoseTerms::new(&UrGeometry::UR5, &solver.fk(&q), 0.0, NEAR_MISS).unwrap();
             let mut out = IkSolutions::new();
-            assert!(!solve_regular(terms, &mut out));
+            assert!(!solve_regular::<true>(terms, &mut out));
             assert!(out.is_empty());
         }
     }

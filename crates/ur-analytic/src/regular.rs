@@ -68,8 +68,11 @@ fn wrap(a: f64x2) -> f64x2 {
 /// Writes all solutions of `terms`'s pose into the empty `out` and returns `true` when the
 /// pose is regular; else leaves `out` untouched and returns `false` (the caller then solves
 /// it branch by branch).
+///
+/// With `CHECK`, every answer also carries its residual: a bound of its pose error computed
+/// by forward kinematics (see [`ResidualCheck`]); without, the residual is `NaN`.
 #[inline]
-pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
+pub(crate) fn solve_regular<const CHECK: bool>(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     let PoseTerms {
         geometry,
         r,
@@ -188,6 +191,8 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         (y[at + 2], x[at + 2]) = (py * ka + px * kb, px * ka - py * kb);
     }
 
+    // The (sine, cosine) pairs before they become angles, for the forward check.
+    let pairs = y;
     let check = atan2_pairs_over_y(&mut y, &x);
     let angles = y;
     if !(check * splat(0.0)).simd_eq(splat(0.0)).all() {
@@ -211,6 +216,24 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         [theta2, theta3, wrap(theta234 - theta2 - theta3)].map(f64x2::to_array)
     });
 
+    let residuals = if CHECK {
+        ResidualCheck {
+            geometry,
+            p05,
+            c1,
+            s1,
+            e: [ew, ex, ey, ez],
+            sin_half,
+            cos_half,
+            sin6,
+            cos6,
+            sin234,
+            cos234,
+        }
+        .bounds(&pairs, &x)
+    } else {
+        [[splat(f64::NAN); 2]; 2]
+    };
     let mut writer = out.kept_writer();
     for (lane, shoulder) in ROOTS.into_iter().enumerate() {
         for (wrist, wrist_sign) in [Sign::Negative, Sign::Positive].into_iter().enumerate() {
@@ -233,7 +256,7 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
                         elbow: elbow_sign,
                     },
                     singularity: Singularity::default(),
-                    residual: f64::NAN,
+                    residual: residuals[wrist][elbow].to_array()[lane],
                 };
                 writer.push(solution, reachable[wrist][lane]);
             }
@@ -246,4 +269,127 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         });
     }
     true
+}
+
+/// How far (radians) a returned angle may lie from the angle of the (sine, cosine) pair it
+/// was computed from: the arctangent is within about two units in the last place of π, and
+/// θ4 adds the rounding of a difference of three angles and its wrap. Eight units of π
+/// cover every joint with room to spare.
+const ANGLE_ERROR: f64 = 8.0 * (2.0 * f64::EPSILON);
+
+/// The forward check of the regular path: the pose error of each answer, computed from the
+/// sine and cosine pairs its angles were taken from (forward kinematics of the DH model in
+/// closed form), plus what the turning of those pairs into angles can add
+/// ([`ANGLE_ERROR`] per joint, times the joint's reach to the tip as lever for the
+/// translation). So the
+/// residual is a computed bound of the returned joints' error, without six sines and
+/// cosines and a chain product per answer: the rotation depends only on θ1, θ2+θ3+θ4, θ5
+/// and θ6, which the branches of a shoulder share, and the wrist centre only on θ1, θ2,
+/// θ3 and θ2+θ3+θ4.
+struct ResidualCheck {
+    geometry: UrGeometry,
+    p05: [f64; 3],
+    c1: f64x2,
+    s1: f64x2,
+    /// The pose's rotation in frame 1 (scaled by λ, see the solve).
+    e: [f64x2; 4],
+    sin_half: f64x2,
+    cos_half: f64x2,
+    sin6: f64x2,
+    cos6: f64x2,
+    sin234: f64x2,
+    cos234: f64x2,
+}
+
+/// `(y, x) / |(y, x)|`, lane by lane.
+#[inline(always)]
+fn unit_pair(y: f64x2, x: f64x2) -> (f64x2, f64x2) {
+    let inv = splat(1.0) / (x * x + y * y).sqrt();
+    (y * inv, x * inv)
+}
+
+/// The (sine, cosine) of half the angle of the unit pair `(s, c)`, by the better-conditioned
+/// of the two half-angle identities (the result may be the half angle plus π, which turns
+/// a rotation's quaternion into its negative: the same rotation).
+#[inline(always)]
+fn half_angle(s: f64x2, c: f64x2) -> (f64x2, f64x2) {
+    let one = splat(1.0);
+    let right = c.simd_ge(splat(0.0));
+    unit_pair(right.select(s, one - c), right.select(one + c, s))
+}
+
+impl ResidualCheck {
+    /// The residual bound per wrist and elbow (index as in the solve), lanes per shoulder.
+    /// `y` and `x` are the solve's pairs before they became angles.
+    #[inline(always)]
+    fn bounds(&self, y: &[f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> [[f64x2; 2]; 2] {
+        let UrGeometry {
+            d1,
+            a2,
+            a3,
+            d4,
+            d5,
+            d6,
+        } = self.geometry;
+        // Rotation: e/|e| against Rz(θ234)·Ry(−θ5)·Rz(θ6) from the half angles of θ234, θ6
+        // and θ5. The wrist + branch turns θ234 and θ6 by π and negates θ5, which gives the
+        // same rotation, so one check serves both wrists.
+        let [ew, ex, ey, ez] = self.e;
+        let inv_e = splat(1.0) / (ew * ew + ex * ex + ey * ey + ez * ez).sqrt();
+        let (ew, ex, ey, ez) = (ew * inv_e, ex * inv_e, ey * inv_e, ez * inv_e);
+        let (sb, cb) = unit_pair(self.sin_half, self.cos_half);
+        let (s234, c234) = unit_pair(self.sin234, self.cos234);
+        let (s6, c6) = unit_pair(self.sin6, self.cos6);
+        let (sa, ca) = half_angle(s234, c234);
+        let (sh6, ch6) = half_angle(s6, c6);
+        let (cos_sigma, sin_sigma) = (ca * ch6 - sa * sh6, sa * ch6 + ca * sh6);
+        let (cos_delta, sin_delta) = (ca * ch6 + sa * sh6, sa * ch6 - ca * sh6);
+        let (mw, mx, my, mz) = (
+            cb * cos_sigma,
+            -(sb * sin_delta),
+            sb * cos_delta,
+            cb * sin_sigma,
+        );
+        // conj(ê)·m: its scalar and vector parts.
+        let w = ew * mw + ex * mx + ey * my + ez * mz;
+        let vx = ew * mx - mw * ex - (ey * mz - ez * my);
+        let vy = ew * my - mw * ey - (ez * mx - ex * mz);
+        let vz = ew * mz - mw * ez - (ex * my - ey * mx);
+        // 2·atan2(|v|, |w|) ≤ 2|v|/|w|.
+        let rotation =
+            splat(2.0) * (vx * vx + vy * vy + vz * vz).sqrt() / w.abs() + splat(6.0 * ANGLE_ERROR);
+
+        // Wrist centre: FK's d1·ẑ + x1·(a2 c2 + a3 c23 + d5 s234) + ẑ·(a2 s2 + a3 s23 − d5 c234)
+        // + z1·d4 against the pose's, in the coordinates of frame 1 (x1, ẑ, z1).
+        let (s1, c1) = unit_pair(self.s1, self.c1);
+        let (x5, y5) = (splat(self.p05[0]), splat(self.p05[1]));
+        let target_u = c1 * x5 + s1 * y5;
+        let target_v = splat(self.p05[2] - d1);
+        let miss_w = splat(d4) - (s1 * x5 - c1 * y5);
+        // Upper bounds of each axis's distance to the tip (θ6's axis runs through it).
+        let to_tip5 = d6.abs();
+        let to_tip4 = to_tip5 + d5.abs();
+        let to_tip3 = to_tip4 + a3.abs();
+        let to_tip2 = to_tip3 + a2.abs();
+        let to_tip1 = to_tip2 + d4.abs();
+        let lever = splat(ANGLE_ERROR * (to_tip1 + to_tip2 + to_tip3 + to_tip4 + to_tip5));
+        core::array::from_fn(|wrist| {
+            let at = elbow_pairs(wrist);
+            // θ234 + π on the wrist + branch.
+            let turn = splat(if wrist == 0 { 1.0 } else { -1.0 });
+            let (s234, c234) = (turn * s234, turn * c234);
+            let (sin3_abs, c3) = (y[at], x[at]);
+            core::array::from_fn(|elbow| {
+                let s3 = if elbow == 0 { sin3_abs } else { -sin3_abs };
+                let (s2, c2) = unit_pair(y[at + 1 + elbow], x[at + 1 + elbow]);
+                let (c23, s23) = (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3);
+                let u = splat(a2) * c2 + splat(a3) * c23 + splat(d5) * s234;
+                let v = splat(a2) * s2 + splat(a3) * s23 - splat(d5) * c234;
+                let (du, dv) = (u - target_u, v - target_v);
+                let centre = (du * du + dv * dv + miss_w * miss_w).sqrt();
+                let translation = centre + splat(d6.abs()) * rotation + lever;
+                translation.max(rotation)
+            })
+        })
+    }
 }

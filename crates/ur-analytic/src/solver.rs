@@ -4,7 +4,8 @@ use chain::{Chain, JointLimits, turns};
 use dq_core::UnitDualQuaternion;
 
 use crate::closed_form::{
-    solve_dh_at_theta1, solve_dh_into_with_near_miss, solve_dh_with_near_miss,
+    solve_dh_at_theta1, solve_dh_checked_into, solve_dh_into_with_near_miss,
+    solve_dh_with_near_miss,
 };
 use crate::refine::newton;
 use crate::residual::residual;
@@ -82,7 +83,15 @@ impl JointMap {
 
     #[inline]
     pub(crate) fn dh_to_joints(&self, theta: &[f64; 6]) -> [f64; 6] {
-        core::array::from_fn(|i| wrap_angle(self.sign[i] * (theta[i] - self.offset[i])))
+        core::array::from_fn(|i| {
+            let q = self.sign[i] * (theta[i] - self.offset[i]);
+            // Already wrapped (as closed-form angles nearly always are): nothing to do.
+            if -core::f64::consts::PI < q && q <= core::f64::consts::PI {
+                q
+            } else {
+                wrap_angle(q)
+            }
+        })
     }
 }
 
@@ -284,14 +293,22 @@ impl UrSolver {
         } else {
             NEAR_MISS_EXACT
         };
-        solve_dh_into_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
+        if self.refine_on.is_some() {
+            solve_dh_into_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
+        } else {
+            solve_dh_checked_into(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
+        }
         if sols.is_empty() {
             return;
         }
         match &self.refine_on {
             None => {
                 for s in sols.as_mut_slice() {
-                    s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
+                    // The regular path bounds its answers' residuals itself; the others are
+                    // checked on the ideal chain.
+                    if s.residual.is_nan() {
+                        s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
+                    }
                     if s.residual > POLISH_ABOVE {
                         s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
                     }
@@ -416,6 +433,11 @@ impl UrSolver {
 
     /// A pose in the chain's frames (base → tip) as the DH frames 0 → 6 see it.
     fn to_dh_frames(&self, pose: &UnitDualQuaternion) -> UnitDualQuaternion {
+        if self.base_to_dh == UnitDualQuaternion::IDENTITY
+            && self.dh_to_tip == UnitDualQuaternion::IDENTITY
+        {
+            return *pose;
+        }
         self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse()
     }
 

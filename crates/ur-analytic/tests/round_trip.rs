@@ -10,10 +10,29 @@ use ur_analytic::{UrGeometry, UrSolver, wrap_angle};
 /// Joint vectors per model; every one is a full solve of up to eight branches.
 const SAMPLES: usize = 100_000;
 
-/// Residual bound for the exact path. Each solution is built from about 40 rounded
-/// operations on lengths below 1 m, so its FK error is a few ulp of the reach: 1e-14 leaves
-/// an order of magnitude of headroom and is 10 000× tighter than the 1e-10.
+/// Pose error of the exact path's answers, measured by the chain's own forward kinematics
+/// (an independent code path). Each solution is built from about 40 rounded operations on
+/// lengths below 1 m, so its FK error is a few ulp of the reach: 1e-14 leaves an order of
+/// magnitude of headroom and is 10 000× tighter than the 1e-10.
 const RESIDUAL: f64 = 1e-14;
+
+/// The reported residual is a bound: the computed forward check plus what turning the
+/// closed form's sine/cosine pairs into angles can add (a few ulp of π per joint, times the
+/// joint's lever of at most ~4.5 m summed over the six joints on the largest model). It
+/// must cover the measured error and stay far below the polish threshold (1e-13).
+const REPORTED_BOUND: f64 = 5e-14;
+
+/// The pose error of `s`'s joints by the solver's chain FK, checked against the reported
+/// bound.
+fn true_error_within_reported(
+    solver: &UrSolver,
+    pose: &dq_core::UnitDualQuaternion,
+    s: &ur_analytic::IkSolution,
+) -> bool {
+    let (angle, distance) = solver.fk(&s.joints).distance(*pose);
+    let error = angle.max(distance);
+    error <= RESIDUAL && error <= s.residual && s.residual <= REPORTED_BOUND
+}
 
 #[test]
 fn every_model_round_trips_on_random_joints() {
@@ -23,12 +42,13 @@ fn every_model_round_trips_on_random_joints() {
         let (mut worst_residual, mut worst_gap, mut total) = (0.0f64, 0.0f64, 0usize);
         for _ in 0..SAMPLES {
             let q = rng.joints();
-            let sols = solver.solve(&solver.fk(&q));
+            let pose = solver.fk(&q);
+            let sols = solver.solve(&pose);
             assert!(!sols.is_empty(), "{name}: no solution for {q:?}");
             total += sols.len();
             for s in &sols {
                 assert!(
-                    s.residual <= RESIDUAL,
+                    true_error_within_reported(&solver, &pose, s),
                     "{name}: residual {:e} at {q:?}",
                     s.residual
                 );
@@ -61,8 +81,9 @@ proptest! {
     #[test]
     fn ur5e_round_trip_property(q in proptest::array::uniform6(-std::f64::consts::TAU..std::f64::consts::TAU)) {
         let solver = UrSolver::new(UrGeometry::UR5E).unwrap();
-        let sols = solver.solve(&solver.fk(&q));
-        prop_assert!(sols.iter().all(|s| s.residual <= RESIDUAL));
+        let pose = solver.fk(&q);
+        let sols = solver.solve(&pose);
+        prop_assert!(sols.iter().all(|s| true_error_within_reported(&solver, &pose, s)));
         let wrapped: [f64; 6] = std::array::from_fn(|i| wrap_angle(q[i]));
         let (_, gap) = closest(&sols, &wrapped).unwrap();
         prop_assert!(gap <= recovery_bound(&UrGeometry::UR5E, &q));
