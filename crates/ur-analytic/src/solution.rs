@@ -462,10 +462,17 @@ impl IkSolutions {
     /// assert_eq!(sols.len(), 4);
     /// ```
     pub fn retain(&mut self, mut keep: impl FnMut(&IkSolution) -> bool) {
+        self.retain_mut(|s| keep(s));
+    }
+
+    /// Keeps only the solutions for which `keep` is true, which may change them first.
+    pub(crate) fn retain_mut(&mut self, mut keep: impl FnMut(&mut IkSolution) -> bool) {
         let mut kept = 0;
         for i in 0..self.len {
-            if keep(&self.items[i]) {
-                self.items[kept] = self.items[i];
+            if keep(&mut self.items[i]) {
+                if kept != i {
+                    self.items[kept] = self.items[i];
+                }
                 kept += 1;
             }
         }

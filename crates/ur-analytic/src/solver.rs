@@ -83,15 +83,17 @@ impl JointMap {
 
     #[inline]
     pub(crate) fn dh_to_joints(&self, theta: &[f64; 6]) -> [f64; 6] {
-        core::array::from_fn(|i| {
-            let q = self.sign[i] * (theta[i] - self.offset[i]);
+        let mut q = [0.0; 6];
+        for (i, value) in q.iter_mut().enumerate() {
+            let v = self.sign[i] * (theta[i] - self.offset[i]);
             // Already wrapped (as closed-form angles nearly always are): nothing to do.
-            if -core::f64::consts::PI < q && q <= core::f64::consts::PI {
-                q
+            *value = if -core::f64::consts::PI < v && v <= core::f64::consts::PI {
+                v
             } else {
-                wrap_angle(q)
-            }
-        })
+                wrap_angle(v)
+            };
+        }
+        q
     }
 }
 
@@ -303,6 +305,7 @@ impl UrSolver {
         }
         match &self.refine_on {
             None => {
+                let identity = self.map == JointMap::IDENTITY;
                 for s in sols.as_mut_slice() {
                     // The regular path bounds its answers' residuals itself; the others are
                     // checked on the ideal chain.
@@ -312,18 +315,36 @@ impl UrSolver {
                     if s.residual > POLISH_ABOVE {
                         s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
                     }
-                    s.joints = self.map.dh_to_joints(&s.joints);
+                    if identity {
+                        // The closed form's angles lie in [−π, π]: only −π needs wrapping.
+                        for v in &mut s.joints {
+                            if *v <= -core::f64::consts::PI {
+                                *v = wrap_angle(*v);
+                            }
+                        }
+                    } else {
+                        s.joints = self.map.dh_to_joints(&s.joints);
+                    }
                 }
             }
             Some(chain) => *sols = self.refine_branches(chain, pose, theta6_dh, sols),
         }
-        let best = sols
-            .iter()
-            .map(|s| s.residual)
-            .fold(f64::INFINITY, f64::min);
-        let all_on_elbow_boundary = sols.iter().all(|s| s.singularity.elbow);
-        sols.retain(|s| s.residual <= ACCEPT_RESIDUAL && s.joints.iter().all(|v| v.is_finite()));
-        if sols.is_empty() {
+        // One pass: drop what misses the pose, bring the rest into the limits, keep what
+        // fits; remember enough to say why when nothing is kept.
+        let limits = self.limits;
+        let mut best = f64::INFINITY;
+        let mut all_on_elbow_boundary = true;
+        let mut any_reproduces = false;
+        sols.retain_mut(|s| {
+            best = best.min(s.residual);
+            all_on_elbow_boundary &= s.singularity.elbow;
+            if !(s.residual <= ACCEPT_RESIDUAL && s.joints.iter().all(|v| v.is_finite())) {
+                return false;
+            }
+            any_reproduces = true;
+            turns::into_limits(&mut s.joints, &limits)
+        });
+        if !any_reproduces {
             // Only boundary candidates that the polish could not bring onto the pose: the
             // pose is out of the elbow's reach by more than rounding.
             sols.set_unreachable(if all_on_elbow_boundary && self.refine_on.is_none() {
@@ -331,14 +352,7 @@ impl UrSolver {
             } else {
                 Unreachable::RefinementFailed { residual: best }
             });
-            return;
-        }
-        let limits = self.limits;
-        for s in sols.as_mut_slice() {
-            turns::into_limits(&mut s.joints, &limits);
-        }
-        sols.retain(|s| turns::within_limits(&s.joints, &limits));
-        if sols.is_empty() {
+        } else if sols.is_empty() {
             sols.set_unreachable(Unreachable::OutsideJointLimits);
         }
     }
