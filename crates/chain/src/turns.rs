@@ -188,11 +188,20 @@ pub fn for_each_turn(
 /// assert_eq!(nearest_turn(0.2, 6.5, l), 0.2);
 /// ```
 #[must_use]
+#[inline]
 pub fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
-    // The usual case first: the value itself is the variant nearest the target and allowed.
+    // The usual case first, inline: the value itself is the variant nearest the target and
+    // allowed.
     if (target - value).abs() < core::f64::consts::PI && limits.contains(value) {
         return value;
     }
+    nearest_turn_searched(value, target, limits)
+}
+
+/// [`nearest_turn`] when the value itself is not the answer: the whole turns the limits
+/// allow, and the one nearest the target among them.
+#[inline(never)]
+fn nearest_turn_searched(value: f64, target: f64, limits: JointLimits) -> f64 {
     if !value.is_finite() {
         return value;
     }
@@ -322,7 +331,7 @@ pub fn nearest_solution<'a>(
     limits: &[JointLimits],
     best: &mut [f64],
 ) -> Option<(usize, f64)> {
-    let mut found: Option<(usize, f64)> = None;
+    let mut found: Option<(usize, f64, &[f64])> = None;
     for (index, candidate) in candidates.into_iter().enumerate() {
         let distance: f64 = candidate
             .iter()
@@ -334,14 +343,15 @@ pub fn nearest_solution<'a>(
                 w * d * d
             })
             .sum();
-        if found.is_none_or(|(_, d)| distance < d) {
-            found = Some((index, distance));
-            for (((slot, &q), &s), &l) in best.iter_mut().zip(candidate).zip(seed).zip(limits) {
-                *slot = nearest_turn(q, s, l);
-            }
+        if found.is_none_or(|(_, d, _)| distance < d) {
+            found = Some((index, distance, candidate));
         }
     }
-    found
+    let (index, distance, candidate) = found?;
+    for (((slot, &q), &s), &l) in best.iter_mut().zip(candidate).zip(seed).zip(limits) {
+        *slot = nearest_turn(q, s, l);
+    }
+    Some((index, distance))
 }
 
 #[cfg(test)]

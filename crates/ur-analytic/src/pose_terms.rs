@@ -36,6 +36,7 @@ pub(crate) struct PoseTerms {
 
 impl PoseTerms {
     /// The shared terms, or `None` for a non-finite pose or hint.
+    #[inline]
     pub(crate) fn new(
         geometry: &UrGeometry,
         pose: &UnitDualQuaternion,

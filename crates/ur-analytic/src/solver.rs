@@ -119,6 +119,9 @@ pub struct UrSolver {
     /// DH frame 6 → chain tip.
     dh_to_tip: UnitDualQuaternion,
     map: JointMap,
+    /// The chain's frames and joint values are the DH model's (identity frames and map):
+    /// the closed form's answers need no conversion.
+    plain: bool,
     limits: [JointLimits; 6],
     /// The true chain, when the solver was recognised in one that is not exactly ideal.
     refine_on: Option<Chain>,
@@ -150,6 +153,7 @@ impl UrSolver {
             base_to_dh: UnitDualQuaternion::IDENTITY,
             dh_to_tip: UnitDualQuaternion::IDENTITY,
             map: JointMap::IDENTITY,
+            plain: true,
             limits: UR_LIMITS,
             refine_on: None,
         })
@@ -305,21 +309,21 @@ impl UrSolver {
         }
         match &self.refine_on {
             None => {
-                let identity = self.map == JointMap::IDENTITY;
                 for s in sols.as_mut_slice() {
                     // The regular path bounds its answers' residuals itself; the others are
                     // checked on the ideal chain.
                     if s.residual.is_nan() {
                         s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
                     }
-                    if s.residual > POLISH_ABOVE {
+                    let polished = s.residual > POLISH_ABOVE;
+                    if polished {
                         s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
                     }
-                    if identity {
+                    if self.plain && !polished {
                         // The closed form's angles lie in [−π, π]: only −π needs wrapping.
                         for v in &mut s.joints {
-                            if *v <= -core::f64::consts::PI {
-                                *v = wrap_angle(*v);
+                            if *v == -core::f64::consts::PI {
+                                *v = core::f64::consts::PI;
                             }
                         }
                     } else {
@@ -332,6 +336,12 @@ impl UrSolver {
         // One pass: drop what misses the pose, bring the rest into the limits, keep what
         // fits; remember enough to say why when nothing is kept.
         let limits = self.limits;
+        // The exact path's answers are wrapped into (−π, π] by now: limits that hold that
+        // whole turn (UR's ±2π do) hold every one of them as it is.
+        let principal_inside = self.refine_on.is_none()
+            && limits
+                .iter()
+                .all(|l| l.lower <= -core::f64::consts::PI && core::f64::consts::PI <= l.upper);
         let mut best = f64::INFINITY;
         let mut all_on_elbow_boundary = true;
         let mut any_reproduces = false;
@@ -342,7 +352,7 @@ impl UrSolver {
                 return false;
             }
             any_reproduces = true;
-            turns::into_limits(&mut s.joints, &limits)
+            principal_inside || turns::into_limits(&mut s.joints, &limits)
         });
         if !any_reproduces {
             // Only boundary candidates that the polish could not bring onto the pose: the
@@ -447,9 +457,7 @@ impl UrSolver {
 
     /// A pose in the chain's frames (base → tip) as the DH frames 0 → 6 see it.
     fn to_dh_frames(&self, pose: &UnitDualQuaternion) -> UnitDualQuaternion {
-        if self.base_to_dh == UnitDualQuaternion::IDENTITY
-            && self.dh_to_tip == UnitDualQuaternion::IDENTITY
-        {
+        if self.plain {
             return *pose;
         }
         self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse()
@@ -484,8 +492,28 @@ impl UrSolver {
         seed: &[f64; 6],
         weights: &[f64; 6],
     ) -> Option<IkSolution> {
-        let sols = self.nearest_in(&self.solve_seeded(pose, seed), seed, weights);
-        sols.iter().next().copied()
+        self.nearest_of(&self.solve_seeded(pose, seed), seed, weights)
+    }
+
+    /// The solution of `solutions` nearest `seed`, at its nearest 2π variants.
+    fn nearest_of(
+        &self,
+        solutions: &IkSolutions,
+        seed: &[f64; 6],
+        weights: &[f64; 6],
+    ) -> Option<IkSolution> {
+        let mut best = [0.0; 6];
+        let (index, _) = turns::nearest_solution(
+            solutions.iter().map(|s| &s.joints[..]),
+            seed,
+            weights,
+            &self.limits,
+            &mut best,
+        )?;
+        Some(IkSolution {
+            joints: best,
+            ..solutions.as_slice()[index]
+        })
     }
 
     /// Of `solutions` (answers of this solver), the one nearest `seed` as in
@@ -509,21 +537,10 @@ impl UrSolver {
         seed: &[f64; 6],
         weights: &[f64; 6],
     ) -> IkSolutions {
-        let mut best = [0.0; 6];
-        let found = turns::nearest_solution(
-            solutions.iter().map(|s| &s.joints[..]),
-            seed,
-            weights,
-            &self.limits,
-            &mut best,
-        );
         let mut out = IkSolutions::new();
-        match found {
-            Some((index, _)) => {
-                out.push(IkSolution {
-                    joints: best,
-                    ..solutions.as_slice()[index]
-                });
+        match self.nearest_of(solutions, seed, weights) {
+            Some(best) => {
+                out.push(best);
             }
             None => {
                 if let Some(reason) = solutions.unreachable() {
@@ -568,12 +585,16 @@ impl UrSolver {
         refine_on: Option<Chain>,
     ) -> Result<Self, UrError> {
         geometry.validate()?;
+        let plain = map == JointMap::IDENTITY
+            && base_to_dh == UnitDualQuaternion::IDENTITY
+            && dh_to_tip == UnitDualQuaternion::IDENTITY;
         Ok(Self {
             geometry,
             ideal: dh_chain(&geometry)?,
             base_to_dh,
             dh_to_tip,
             map,
+            plain,
             limits,
             refine_on,
         })
