@@ -408,8 +408,11 @@ impl PlanarReach {
         if l2 >= self.l2_min - 2.0 * l_min * slack && l2 <= self.l2_max + 2.0 * l_max * slack {
             return (hint, false);
         }
-        let lo = ((self.l2_min - self.a) / self.b).max(-1.0);
-        let hi = ((self.l2_max - self.a) / self.b).min(1.0);
+        // The reaching cosines, widened by the length slack (as the test above): where the
+        // set is a single point (the elbow stretched or folded at the extreme θ6), rounding
+        // would otherwise put its two ends on the wrong sides of each other.
+        let lo = ((self.l2_min - self.a - 2.0 * l_min * slack) / self.b).max(-1.0);
+        let hi = ((self.l2_max - self.a + 2.0 * l_max * slack) / self.b).min(1.0);
         if lo > hi {
             return (hint, false);
         }

@@ -374,48 +374,67 @@ fn reused_lists_equal_fresh_solves() {
 
 /// Stacked singularities: the wrist singular (θ5 ∈ {0, π}) with the elbow stretched or
 /// folded (θ3 ∈ {0, ±π}), the other joints at multiples of π/4 (which include the shoulder
-/// singular combinations), exactly and within 1e-9. θ6 is then free and the unseeded solve
-/// must pick one with which the elbow reaches, also where that set shrinks to a point: every
-/// such pose, on every model, gets at least one solution, and every solution reproduces it.
-#[test]
-#[ignore = "open (issue 15, stacked singularities): with θ5 and θ3 within 1e-9 of singular, \
-            the nearly singular wrist's θ6 error pushes the stretched elbow out of reach, and \
-            polished boundary answers stay above 1e-12; run with --ignored"]
-fn stacked_singularities_get_an_exact_solution() {
+/// singular combinations), each joint moved by up to `nudge`. θ6 is then free and the
+/// unseeded solve must pick one with which the elbow reaches, also where that set shrinks to
+/// a point. Returns the poses whose worst answer misses `RESIDUAL`, and those left empty.
+fn stacked_singularity_failures(nudge: f64) -> (Vec<String>, Vec<String>) {
     let quarter = std::f64::consts::FRAC_PI_4;
     let mut rng = Rng::new(12);
-    let mut missed = Vec::new();
-    let mut loose = Vec::new();
+    let (mut loose, mut missed) = (Vec::new(), Vec::new());
     for (name, g) in UrGeometry::MODELS {
         let solver = UrSolver::new(g).unwrap();
         for code in 0..(8u32.pow(4) * 6) {
             let (free, stacked) = (code % 4096, code / 4096);
             let at = |k: u32| quarter * f64::from((free >> (3 * k)) & 7) - PI;
-            let (theta3, theta5) = (
-                [0.0, PI, -PI][stacked as usize % 3],
-                [0.0, PI][stacked as usize / 3],
-            );
+            let theta3 = [0.0, PI, -PI][stacked as usize % 3];
+            let theta5 = [0.0, PI][stacked as usize / 3];
             let exact = [at(0), at(1), theta3, at(2), theta5, at(3)];
-            for nudge in [0.0, 1e-9] {
-                let q: [f64; 6] = std::array::from_fn(|i| exact[i] + nudge * rng.range(-1.0, 1.0));
-                let pose = solver.fk(&q);
-                let sols = solver.solve(&pose);
-                let worst = sols.iter().map(|s| s.residual).fold(0.0, f64::max);
-                if worst > RESIDUAL {
-                    loose.push(format!("{name} {q:?}: {worst:e}"));
-                }
-                if sols.is_empty() {
-                    missed.push(format!("{name} {q:?}: {:?}", sols.unreachable()));
-                }
+            let q: [f64; 6] = std::array::from_fn(|i| exact[i] + nudge * rng.range(-1.0, 1.0));
+            let pose = solver.fk(&q);
+            let sols = solver.solve(&pose);
+            let worst = sols.iter().map(|s| s.residual).fold(0.0, f64::max);
+            if worst > RESIDUAL {
+                loose.push(format!("{name} {q:?}: {worst:e}"));
+            }
+            if sols.is_empty() {
+                missed.push(format!("{name} {q:?}: {:?}", sols.unreachable()));
             }
         }
     }
+    (loose, missed)
+}
+
+/// Every exactly stacked pose (4,096 × 6 per model) gets a solution that reproduces it.
+#[test]
+fn stacked_singularities_get_an_exact_solution() {
+    let (loose, missed) = stacked_singularity_failures(0.0);
     assert!(
-        missed.is_empty() && loose.is_empty(),
-        "{} loose, e.g. {:?}; {} stacked poses left empty, e.g. {:?}",
+        loose.is_empty(),
+        "{} loose, e.g. {:?}",
+        loose.len(),
+        &loose[..loose.len().min(3)]
+    );
+    assert!(
+        missed.is_empty(),
+        "{} empty, e.g. {:?}",
+        missed.len(),
+        &missed[..missed.len().min(3)]
+    );
+}
+
+/// The same within 1e-9 of the stacked joints.
+#[test]
+#[ignore = "open (issue 15, stacked singularities): with θ5 and θ3 within 1e-9 of singular, \
+            the nearly singular wrist's θ6 error pushes the stretched elbow out of reach, and \
+            polished boundary answers stay above 1e-12; run with --ignored"]
+fn stacked_singularities_within_1e_9_get_an_exact_solution() {
+    let (loose, missed) = stacked_singularity_failures(1e-9);
+    assert!(
+        loose.is_empty() && missed.is_empty(),
+        "{} loose, e.g. {:?}; {} empty, e.g. {:?}",
         loose.len(),
         &loose[..loose.len().min(3)],
         missed.len(),
-        &missed[..missed.len().min(5)]
+        &missed[..missed.len().min(3)]
     );
 }
