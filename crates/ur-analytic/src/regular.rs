@@ -393,3 +393,81 @@ impl ResidualCheck {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{ANGLE_PAIRS, ResidualCheck, elbow_pairs, splat};
+    use crate::UrGeometry;
+    use wide::f64x2;
+
+    /// The check's inputs for the wrist − / elbow + branch at joints `q` (θ5 < 0, θ3 > 0),
+    /// written from the joints by the DH model's forward kinematics, with θ2 turned by `turn2`
+    /// and θ6 by `turn6` in the pairs (as a wrong answer would have them).
+    fn inputs(
+        g: UrGeometry,
+        q: [f64; 6],
+        turn2: f64,
+        turn6: f64,
+    ) -> (ResidualCheck, [f64x2; ANGLE_PAIRS], [f64x2; ANGLE_PAIRS]) {
+        let [t1, t2, t3, t4, t5, t6] = q;
+        let (s1, c1) = t1.sin_cos();
+        let (s2, c2) = t2.sin_cos();
+        let (s23, c23) = (t2 + t3).sin_cos();
+        let t234 = t2 + t3 + t4;
+        let (s234, c234) = t234.sin_cos();
+        let u = g.a2 * c2 + g.a3 * c23 + g.d5 * s234;
+        let v = g.a2 * s2 + g.a3 * s23 - g.d5 * c234;
+        let p05 = [c1 * u + s1 * g.d4, s1 * u - c1 * g.d4, g.d1 + v];
+        let half_beta = -t5 / 2.0;
+        let (sigma, delta) = ((t234 + t6) / 2.0, (t234 - t6) / 2.0);
+        let e = [
+            half_beta.cos() * sigma.cos(),
+            -half_beta.sin() * delta.sin(),
+            half_beta.sin() * delta.cos(),
+            half_beta.cos() * sigma.sin(),
+        ];
+        let mut y = [splat(1.0); ANGLE_PAIRS];
+        let mut x = [splat(1.0); ANGLE_PAIRS];
+        let at = elbow_pairs(0);
+        (y[at], x[at]) = (splat(t3.sin().abs()), splat(t3.cos()));
+        let (s2w, c2w) = (t2 + turn2).sin_cos();
+        (y[at + 1], x[at + 1]) = (splat(s2w), splat(c2w));
+        let check = ResidualCheck {
+            geometry: g,
+            p05,
+            c1: splat(c1),
+            s1: splat(s1),
+            e: e.map(splat),
+            sin_half: splat(half_beta.sin()),
+            cos_half: splat(half_beta.cos()),
+            sin6: splat((t6 + turn6).sin()),
+            cos6: splat((t6 + turn6).cos()),
+            sin234: splat(s234),
+            cos234: splat(c234),
+        };
+        (check, y, x)
+    }
+
+    /// The check is forward kinematics, not a formality: pairs that reproduce the pose give a
+    /// bound at the size of its allowance, and a pair turned by 1e-7 rad (θ2, or θ6) raises it
+    /// to that size times the joint's lever.
+    #[test]
+    fn the_residual_check_sees_a_wrong_angle() {
+        for (name, g) in UrGeometry::MODELS {
+            let q = [0.4, -1.1, 1.2, -0.3, -0.8, 0.7];
+            let bound = |turn2: f64, turn6: f64| {
+                let (check, y, x) = inputs(g, q, turn2, turn6);
+                check.bounds(&y, &x)[0][0].to_array()[0]
+            };
+            let exact = bound(0.0, 0.0);
+            assert!(exact < 5e-14, "{name}: {exact:e} for the exact pairs");
+            let off2 = bound(1e-7, 0.0);
+            assert!(
+                off2 > 1e-7 * g.a3.abs(),
+                "{name}: θ2 off by 1e-7 gives {off2:e}"
+            );
+            let off6 = bound(0.0, 1e-7);
+            assert!(off6 > 0.9e-7, "{name}: θ6 off by 1e-7 gives {off6:e}");
+        }
+    }
+}
