@@ -323,14 +323,7 @@ impl ResidualCheck {
     /// `y` and `x` are the solve's pairs before they became angles.
     #[inline(always)]
     fn bounds(&self, y: &[f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> [[f64x2; 2]; 2] {
-        let UrGeometry {
-            d1,
-            a2,
-            a3,
-            d4,
-            d5,
-            d6,
-        } = self.geometry;
+        let [d1, a2, a3, d4, d5, d6] = self.geometry.to_array();
         // Rotation: e/|e| against Rz(θ234)·Ry(−θ5)·Rz(θ6) from the half angles of θ234, θ6
         // and θ5. The wrist + branch turns θ234 and θ6 by π and negates θ5, which gives the
         // same rotation, so one check serves both wrists.
