@@ -44,6 +44,9 @@ const ELBOW_NUDGE: f64 = 0.05;
 /// How far (radians) from a merged shoulder the refinement starts each of its two roots.
 const SHOULDER_NUDGE: f64 = 0.05;
 
+/// Residual a refinement restarted from a mirror image must reach to be kept.
+const MIRROR_CONVERGED: f64 = 1e-13;
+
 /// Miss (metres / radians) below which target correction hands over to Newton steps.
 const CORRECTED_ENOUGH: f64 = 1e-9;
 
@@ -437,15 +440,49 @@ impl UrSolver {
             }
             let Some(mut s) = current else { continue };
             s.branch = branch;
+            let start = s.joints;
             s.residual = newton(chain, pose, &mut s.joints);
             best = best.min(s.residual);
-            let duplicate = out.iter().any(|o| {
-                o.joints
-                    .iter()
-                    .zip(s.joints)
-                    .all(|(a, b)| wrap_angle(a - b).abs() < DUPLICATE_GAP)
-            });
-            if !duplicate && s.residual <= ACCEPT_RESIDUAL {
+            let is_new = |s: &IkSolution, out: &IkSolutions| {
+                s.residual <= ACCEPT_RESIDUAL
+                    && !out.iter().any(|o| {
+                        o.joints
+                            .iter()
+                            .zip(s.joints)
+                            .all(|(a, b)| wrap_angle(a - b).abs() < DUPLICATE_GAP)
+                    })
+            };
+            if !is_new(&s, &out) {
+                // Near a singularity two nominal branches can refine to one true branch (or
+                // fail): start again from the start's mirror images, whose refinement keeps
+                // the other side of the merged elbow or wrist.
+                let dh = self.map.joints_to_dh(&start);
+                let mirrors = [
+                    self.geometry.with_elbow(&dh, -dh[2]),
+                    [
+                        dh[0],
+                        dh[1],
+                        dh[2],
+                        dh[3] + core::f64::consts::PI,
+                        -dh[4],
+                        dh[5] + core::f64::consts::PI,
+                    ],
+                ];
+                for mirror in mirrors {
+                    let mut again = IkSolution {
+                        joints: self.map.dh_to_joints(&mirror),
+                        ..s
+                    };
+                    again.residual = newton(chain, pose, &mut again.joints);
+                    // Kept only when it converged to rounding: a start on the far side of a
+                    // singularity can also stall a little off a pose it does not reach.
+                    if again.residual <= MIRROR_CONVERGED && is_new(&again, &out) {
+                        s = again;
+                        break;
+                    }
+                }
+            }
+            if is_new(&s, &out) {
                 out.push(s);
             }
         }

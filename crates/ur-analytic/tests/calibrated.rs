@@ -5,6 +5,8 @@
 
 mod common;
 
+use std::f64::consts::PI;
+
 use chain::Chain;
 use common::{Rng, closest, generic_joints_with_margin, min_pairwise_gap};
 use ur_analytic::{SolvePath, UrError, UrGeometry, UrSolver};
@@ -262,4 +264,58 @@ fn arms_that_are_not_ur_shaped_say_which_condition_fails() {
         UrSolver::from_chain(&five),
         Err(UrError::WrongJoints(_))
     ));
+}
+
+/// Calibrated UR20 and UR10e arms (every joint origin moved ≤ 1 mm / 1 mrad), poses within
+/// 0.05 rad of the folded or stretched elbow (θ3 = 0, ±π) or of the singular wrist
+/// (θ5 = 0, π): the generating joints are among the answers (no true branch dropped because
+/// two nominal branches refined to the same one), and every answer reproduces the pose.
+/// Returns the poses whose generating joints were not found.
+fn near_singular_misses(g: &UrGeometry, arms: u64, samples: usize) -> Vec<String> {
+    let mut misses = Vec::new();
+    let mut rng = Rng::new(40);
+    for arm in 0..arms {
+        let xml = ur_urdf(g, &offsets(&mut rng, 1.0, 1.0));
+        let chain = Chain::from_urdf_str(&xml, None, None).unwrap();
+        let solver = UrSolver::from_chain(&chain).unwrap();
+        for k in 0..samples {
+            let mut q = rng.joints();
+            let near = rng.range(-0.05, 0.05);
+            match k % 5 {
+                0 => q[2] = near,
+                1 => q[2] = PI - near.abs(),
+                2 => q[2] = -PI + near.abs(),
+                3 => q[4] = near,
+                _ => q[4] = PI - near.abs(),
+            }
+            let pose = chain.fk(&q).unwrap();
+            let sols = solver.solve(&pose);
+            for s in &sols {
+                let (angle, dist) = chain.fk(&s.joints).unwrap().distance(pose);
+                assert!(
+                    angle.max(dist) <= REFINED_RESIDUAL,
+                    "arm {arm} {q:?}: {s:?}"
+                );
+            }
+            if closest(&sols, &q).is_none_or(|c| c.1 >= 1e-8) {
+                misses.push(format!("arm {arm} {q:?}: {} answers", sols.len()));
+            }
+        }
+    }
+    misses
+}
+
+#[test]
+#[ignore = "open (issue 15, calibrated arms near the elbow and wrist singularities): some \
+            generating configurations are still lost; run with --ignored for the count"]
+fn calibrated_ur20_and_ur10e_keep_every_branch_near_singularities() {
+    for g in [UrGeometry::UR20, UrGeometry::UR10E] {
+        let misses = near_singular_misses(&g, 4, 500);
+        assert!(
+            misses.is_empty(),
+            "{} of 2000 generating configurations lost, e.g. {:?}",
+            misses.len(),
+            &misses[..misses.len().min(3)]
+        );
+    }
 }
