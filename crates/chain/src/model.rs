@@ -2,8 +2,11 @@
 
 use dq_core::UnitDualQuaternion;
 
+use crate::axes::AxisKind;
 use crate::axis_steps::{AxisStep, AxisTip};
-use crate::steps::{AxisKind, DqConstant, DqJointStep, Iso, MatrixConstant, MatrixJointStep};
+use crate::carried::carried_rotation_steps;
+use crate::dq_steps::{DqConstant, DqJointStep};
+use crate::matrix_steps::{Iso, MatrixConstant, MatrixJointStep};
 
 /// The type of a moving joint.
 ///
@@ -277,7 +280,7 @@ pub struct Chain {
     pub(crate) tip_offset_matrix: Iso,
     pub(crate) dq_steps: Vec<DqJointStep>,
     /// The tip pose's steps with the coordinate-axis rotations carried to the end
-    /// ([`crate::steps::carried_rotation_steps`]).
+    /// ([`crate::carried::carried_rotation_steps`]).
     pub(crate) dq_tip_steps: Vec<DqJointStep>,
     pub(crate) dq_tip_carried: DqConstant,
     /// `dq_tip_steps` and `dq_tip_carried` as coordinate-axis data, when every one of them
@@ -286,6 +289,11 @@ pub struct Chain {
     pub(crate) matrix_steps: Vec<MatrixJointStep>,
     pub(crate) dq_tip: DqConstant,
     pub(crate) matrix_tip: MatrixConstant,
+    /// Names of the fixed joints folded into the constants (so that asking to lock one
+    /// can say it is fixed rather than unknown).
+    pub(crate) fixed_joints: Vec<String>,
+    /// The joints held at a value and folded into the constants, in chain order.
+    pub(crate) locked: Vec<crate::LockedJoint>,
 }
 
 impl Chain {
@@ -316,15 +324,14 @@ impl Chain {
             .iter()
             .map(|j| (j.origin, j.axis, !j.kind.is_rotational()))
             .collect();
-        let (dq_tip_steps, carried_tip) =
-            crate::steps::carried_rotation_steps(&motions, tip_offset);
+        let (dq_tip_steps, carried_tip) = carried_rotation_steps(&motions, tip_offset);
         let dq_tip_carried = DqConstant::of(carried_tip);
         let dq_tip_axis_steps = dq_tip_steps
             .iter()
-            .map(DqJointStep::as_axis_step)
+            .map(AxisStep::of)
             .collect::<Option<Vec<_>>>()
             .filter(|steps| !steps.is_empty())
-            .map(|steps| (steps, dq_tip_carried.as_axis_tip()));
+            .map(|steps| (steps, AxisTip::of(&dq_tip_carried)));
         let matrix_steps = joints
             .iter()
             .map(|j| MatrixJointStep {
@@ -347,6 +354,8 @@ impl Chain {
             dq_tip_carried,
             dq_tip_axis_steps,
             matrix_steps,
+            fixed_joints: Vec::new(),
+            locked: Vec::new(),
         }
     }
 
@@ -466,14 +475,18 @@ impl Chain {
             tip_offset,
             tip_offset_matrix,
         ));
-        Chain::assemble(
-            self.base_link.clone(),
-            "tcp".to_owned(),
-            self.joints.clone(),
-            links,
-            tip_offset,
-            tip_offset_matrix,
-        )
+        Chain {
+            fixed_joints: self.fixed_joints.clone(),
+            locked: self.locked.clone(),
+            ..Chain::assemble(
+                self.base_link.clone(),
+                "tcp".to_owned(),
+                self.joints.clone(),
+                links,
+                tip_offset,
+                tip_offset_matrix,
+            )
+        }
     }
 }
 
@@ -483,6 +496,7 @@ pub(crate) struct Builder {
     acc_matrix: Iso,
     joints: Vec<Joint>,
     links: Vec<Link>,
+    fixed_joints: Vec<String>,
 }
 
 /// A moving joint as the builders describe it.
@@ -495,6 +509,19 @@ pub(crate) struct JointSpec {
     pub(crate) limits: Option<JointLimits>,
 }
 
+impl JointSpec {
+    /// The description of an existing joint, to rebuild a chain from it.
+    pub(crate) fn of(joint: &Joint) -> Self {
+        Self {
+            name: joint.name.clone(),
+            child_link: joint.child_link.clone(),
+            kind: joint.kind,
+            axis: joint.axis,
+            limits: joint.limits,
+        }
+    }
+}
+
 impl Builder {
     pub(crate) fn new() -> Self {
         Self {
@@ -502,7 +529,13 @@ impl Builder {
             acc_matrix: Iso::IDENTITY,
             joints: Vec::new(),
             links: Vec::new(),
+            fixed_joints: Vec::new(),
         }
+    }
+
+    /// Notes the name of a fixed joint that was folded into the constants.
+    pub(crate) fn fixed_joint(&mut self, name: &str) {
+        self.fixed_joints.push(name.to_owned());
     }
 
     /// Appends a constant transform (given twice, built independently).
@@ -527,12 +560,23 @@ impl Builder {
         self.acc_matrix = Iso::IDENTITY;
     }
 
-    /// Records the current frame as the link `name`; returns its offset pair.
+    /// Records the current frame as the link `name`; returns its place (joints before, and
+    /// the offset as dual quaternion and matrix).
     pub(crate) fn link(&mut self, name: &str) -> (usize, UnitDualQuaternion, Iso) {
         let at = (self.joints.len(), self.acc, self.acc_matrix);
         self.links
             .push(Link::new(name.to_owned(), at.0, at.1, at.2));
         at
+    }
+
+    /// Records the link `name` at `offset` from the current frame.
+    pub(crate) fn link_at(&mut self, name: &str, offset: UnitDualQuaternion, matrix: Iso) {
+        self.links.push(Link::new(
+            name.to_owned(),
+            self.joints.len(),
+            self.acc * offset,
+            self.acc_matrix * matrix,
+        ));
     }
 
     /// Adds a link off the chain at a known place.
@@ -550,13 +594,16 @@ impl Builder {
     /// Finishes the chain at the current frame, the tip link `tip`.
     pub(crate) fn finish(mut self, base: &str, tip: &str) -> Chain {
         self.links.sort_by_key(|l| l.joints_before);
-        Chain::assemble(
-            base.to_owned(),
-            tip.to_owned(),
-            self.joints,
-            self.links,
-            self.acc,
-            self.acc_matrix,
-        )
+        Chain {
+            fixed_joints: self.fixed_joints,
+            ..Chain::assemble(
+                base.to_owned(),
+                tip.to_owned(),
+                self.joints,
+                self.links,
+                self.acc,
+                self.acc_matrix,
+            )
+        }
     }
 }

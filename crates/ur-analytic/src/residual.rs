@@ -4,6 +4,6 @@ use dq_core::UnitDualQuaternion;
 
 /// The larger of the translation error and the rotation angle between two poses.
 pub(crate) fn residual(a: &UnitDualQuaternion, b: &UnitDualQuaternion) -> f64 {
-    let (angle, distance) = a.distance(*b);
-    angle.max(distance)
+    let d = a.distance(*b);
+    d.rotation.max(d.translation)
 }

@@ -29,8 +29,8 @@ fn true_error_within_reported(
     pose: &dq_core::UnitDualQuaternion,
     s: &ur_analytic::IkSolution,
 ) -> bool {
-    let (angle, distance) = solver.fk(&s.joints).distance(*pose);
-    let error = angle.max(distance);
+    let d = solver.fk(&s.joints).distance(*pose);
+    let error = d.rotation.max(d.translation);
     error <= RESIDUAL && error <= s.residual && s.residual <= REPORTED_BOUND
 }
 
