@@ -38,6 +38,7 @@ mod model;
 mod numeric_ik;
 #[cfg(test)]
 mod test_arms;
+pub mod turns;
 mod urdf;
 
 pub use dh::{DhConvention, DhJoint};

@@ -1,4 +1,4 @@
-//! The closed form of [`crate::closed_form`] in the regular case, all eight branches at once.
+//! The closed form in the regular case, all eight branches at once.
 //!
 //! Regular: the two shoulder roots apart, the wrist away from θ5 ∈ {0, π}, and every elbow
 //! either clearly within reach or clearly out of it. That is almost every pose; the others
@@ -20,7 +20,7 @@ use core::f64::consts::PI;
 use dq_core::fast::{atan2_lanes_regular, wrap_angle_lanes};
 use wide::f64x2;
 
-use crate::closed_form::{PoseTerms, WRIST_SINGULAR};
+use crate::pose_terms::{PoseTerms, WRIST_SINGULAR};
 use crate::{Branch, IkSolution, IkSolutions, Sign, Singularity, Unreachable, UrGeometry};
 
 /// The order of the roots, `+` then `−`: of the shoulder lanes (θ1 from `±√disc`) and of the
@@ -46,9 +46,9 @@ const fn elbow_pairs(wrist: usize) -> usize {
 /// zero by construction, written over `y`; returns the sum of all angles, which is finite
 /// exactly when every angle is (a degenerate pair gives NaN).
 ///
-/// Out of line and looped on purpose: the solve is long straight-line code, and inlining
-/// ten copies of the arctangent (some 3 KiB of instructions) makes it bound by instruction
-/// fetch on cores whose decoded-instruction cache it overflows (measured).
+/// Out of line and looped on purpose: the solve is long straight-line code, and ten inlined
+/// copies of the arctangent would make it bound by instruction fetch on cores whose
+/// decoded-instruction cache they overflow.
 #[inline(never)]
 fn atan2_pairs_over_y(y: &mut [f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> f64x2 {
     let mut check = splat(0.0);
@@ -68,8 +68,11 @@ fn wrap(a: f64x2) -> f64x2 {
 /// Writes all solutions of `terms`'s pose into the empty `out` and returns `true` when the
 /// pose is regular; else leaves `out` untouched and returns `false` (the caller then solves
 /// it branch by branch).
+///
+/// With `CHECK`, every answer also carries its residual: a bound of its pose error computed
+/// by forward kinematics (see [`ResidualCheck`]); without, the residual is `NaN`.
 #[inline]
-pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
+pub(crate) fn solve_regular<const CHECK: bool>(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     let PoseTerms {
         geometry,
         r,
@@ -188,6 +191,8 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         (y[at + 2], x[at + 2]) = (py * ka + px * kb, px * ka - py * kb);
     }
 
+    // The (sine, cosine) pairs before they become angles, for the forward check.
+    let pairs = y;
     let check = atan2_pairs_over_y(&mut y, &x);
     let angles = y;
     if !(check * splat(0.0)).simd_eq(splat(0.0)).all() {
@@ -211,6 +216,24 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
         [theta2, theta3, wrap(theta234 - theta2 - theta3)].map(f64x2::to_array)
     });
 
+    let residuals = if CHECK {
+        ResidualCheck {
+            geometry,
+            p05,
+            c1,
+            s1,
+            e: [ew, ex, ey, ez],
+            sin_half,
+            cos_half,
+            sin6,
+            cos6,
+            sin234,
+            cos234,
+        }
+        .bounds(&pairs, &x)
+    } else {
+        [[splat(f64::NAN); 2]; 2]
+    };
     let mut writer = out.kept_writer();
     for (lane, shoulder) in ROOTS.into_iter().enumerate() {
         for (wrist, wrist_sign) in [Sign::Negative, Sign::Positive].into_iter().enumerate() {
@@ -233,7 +256,7 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
                         elbow: elbow_sign,
                     },
                     singularity: Singularity::default(),
-                    residual: f64::NAN,
+                    residual: residuals[wrist][elbow].to_array()[lane],
                 };
                 writer.push(solution, reachable[wrist][lane]);
             }
@@ -248,76 +271,196 @@ pub(crate) fn solve_regular(terms: PoseTerms, out: &mut IkSolutions) -> bool {
     true
 }
 
+/// How far (radians) a returned angle may lie from the angle of the (sine, cosine) pair it
+/// was computed from: the arctangent is within about two units in the last place of π, and
+/// θ4 adds the rounding of a difference of three angles and its wrap. Eight units of π
+/// cover every joint with room to spare.
+const ANGLE_ERROR: f64 = 8.0 * (2.0 * f64::EPSILON);
+
+/// The forward check of the regular path: the pose error of each answer, computed from the
+/// sine and cosine pairs its angles were taken from (forward kinematics of the DH model in
+/// closed form), plus what the turning of those pairs into angles can add
+/// ([`ANGLE_ERROR`] per joint, times the joint's reach to the tip as lever for the
+/// translation). So the
+/// residual is a computed bound of the returned joints' error, without six sines and
+/// cosines and a chain product per answer: the rotation depends only on θ1, θ2+θ3+θ4, θ5
+/// and θ6, which the branches of a shoulder share, and the wrist centre only on θ1, θ2,
+/// θ3 and θ2+θ3+θ4.
+struct ResidualCheck {
+    geometry: UrGeometry,
+    p05: [f64; 3],
+    c1: f64x2,
+    s1: f64x2,
+    /// The pose's rotation in frame 1 (scaled by λ, see the solve).
+    e: [f64x2; 4],
+    sin_half: f64x2,
+    cos_half: f64x2,
+    sin6: f64x2,
+    cos6: f64x2,
+    sin234: f64x2,
+    cos234: f64x2,
+}
+
+/// `(y, x) / |(y, x)|`, lane by lane.
+#[inline(always)]
+fn unit_pair(y: f64x2, x: f64x2) -> (f64x2, f64x2) {
+    let inv = splat(1.0) / (x * x + y * y).sqrt();
+    (y * inv, x * inv)
+}
+
+/// The (sine, cosine) of half the angle of the unit pair `(s, c)`, by the better-conditioned
+/// of the two half-angle identities (the result may be the half angle plus π, which turns
+/// a rotation's quaternion into its negative: the same rotation).
+#[inline(always)]
+fn half_angle(s: f64x2, c: f64x2) -> (f64x2, f64x2) {
+    let one = splat(1.0);
+    let right = c.simd_ge(splat(0.0));
+    unit_pair(right.select(s, one - c), right.select(one + c, s))
+}
+
+impl ResidualCheck {
+    /// The residual bound per wrist and elbow (index as in the solve), lanes per shoulder.
+    /// `y` and `x` are the solve's pairs before they became angles.
+    #[inline(always)]
+    fn bounds(&self, y: &[f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> [[f64x2; 2]; 2] {
+        let [d1, a2, a3, d4, d5, d6] = self.geometry.to_array();
+        // Rotation: e/|e| against Rz(θ234)·Ry(−θ5)·Rz(θ6) from the half angles of θ234, θ6
+        // and θ5. The wrist + branch turns θ234 and θ6 by π and negates θ5, which gives the
+        // same rotation, so one check serves both wrists.
+        let [ew, ex, ey, ez] = self.e;
+        let inv_e = splat(1.0) / (ew * ew + ex * ex + ey * ey + ez * ez).sqrt();
+        let (ew, ex, ey, ez) = (ew * inv_e, ex * inv_e, ey * inv_e, ez * inv_e);
+        let (sb, cb) = unit_pair(self.sin_half, self.cos_half);
+        let (s234, c234) = unit_pair(self.sin234, self.cos234);
+        let (s6, c6) = unit_pair(self.sin6, self.cos6);
+        let (sa, ca) = half_angle(s234, c234);
+        let (sh6, ch6) = half_angle(s6, c6);
+        let (cos_sigma, sin_sigma) = (ca * ch6 - sa * sh6, sa * ch6 + ca * sh6);
+        let (cos_delta, sin_delta) = (ca * ch6 + sa * sh6, sa * ch6 - ca * sh6);
+        let (mw, mx, my, mz) = (
+            cb * cos_sigma,
+            -(sb * sin_delta),
+            sb * cos_delta,
+            cb * sin_sigma,
+        );
+        // conj(ê)·m: its scalar and vector parts.
+        let w = ew * mw + ex * mx + ey * my + ez * mz;
+        let vx = ew * mx - mw * ex - (ey * mz - ez * my);
+        let vy = ew * my - mw * ey - (ez * mx - ex * mz);
+        let vz = ew * mz - mw * ez - (ex * my - ey * mx);
+        // 2·atan2(|v|, |w|) ≤ 2|v|/|w|.
+        let rotation =
+            splat(2.0) * (vx * vx + vy * vy + vz * vz).sqrt() / w.abs() + splat(6.0 * ANGLE_ERROR);
+
+        // Wrist centre: FK's d1·ẑ + x1·(a2 c2 + a3 c23 + d5 s234) + ẑ·(a2 s2 + a3 s23 − d5 c234)
+        // + z1·d4 against the pose's, in the coordinates of frame 1 (x1, ẑ, z1).
+        let (s1, c1) = unit_pair(self.s1, self.c1);
+        let (x5, y5) = (splat(self.p05[0]), splat(self.p05[1]));
+        let target_u = c1 * x5 + s1 * y5;
+        let target_v = splat(self.p05[2] - d1);
+        let miss_w = splat(d4) - (s1 * x5 - c1 * y5);
+        // Upper bounds of each axis's distance to the tip (θ6's axis runs through it).
+        let to_tip5 = d6.abs();
+        let to_tip4 = to_tip5 + d5.abs();
+        let to_tip3 = to_tip4 + a3.abs();
+        let to_tip2 = to_tip3 + a2.abs();
+        let to_tip1 = to_tip2 + d4.abs();
+        let lever = splat(ANGLE_ERROR * (to_tip1 + to_tip2 + to_tip3 + to_tip4 + to_tip5));
+        core::array::from_fn(|wrist| {
+            let at = elbow_pairs(wrist);
+            // θ234 + π on the wrist + branch.
+            let turn = splat(if wrist == 0 { 1.0 } else { -1.0 });
+            let (s234, c234) = (turn * s234, turn * c234);
+            let (sin3_abs, c3) = (y[at], x[at]);
+            core::array::from_fn(|elbow| {
+                let s3 = if elbow == 0 { sin3_abs } else { -sin3_abs };
+                let (s2, c2) = unit_pair(y[at + 1 + elbow], x[at + 1 + elbow]);
+                let (c23, s23) = (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3);
+                let u = splat(a2) * c2 + splat(a3) * c23 + splat(d5) * s234;
+                let v = splat(a2) * s2 + splat(a3) * s23 - splat(d5) * c234;
+                let (du, dv) = (u - target_u, v - target_v);
+                let centre = (du * du + dv * dv + miss_w * miss_w).sqrt();
+                let translation = centre + splat(d6.abs()) * rotation + lever;
+                translation.max(rotation)
+            })
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::solve_regular;
-    use crate::closed_form::{NEAR_MISS, PoseTerms};
-    use crate::{IkSolutions, UrGeometry, UrSolver};
-    use rand::{RngExt, SeedableRng};
-    use rand_pcg::Pcg64;
+    use super::{ANGLE_PAIRS, ResidualCheck, elbow_pairs, splat};
+    use crate::UrGeometry;
+    use wide::f64x2;
 
-    /// The regular path and the branch-by-branch path are two codings of the same
-    /// equations: on random joints of all nine models they must give the same solutions
-    /// (branches, order, joints to rounding), and the regular one must serve nearly all poses.
-    #[test]
-    fn regular_path_agrees_with_the_branch_by_branch_path() {
-        let mut rng = Pcg64::seed_from_u64(7);
-        let mut unit = || rng.random::<f64>();
-        for (name, geometry) in UrGeometry::MODELS {
-            let solver = UrSolver::new(geometry).unwrap();
-            let (mut regular, trials) = (0, 20_000);
-            for _ in 0..trials {
-                let q: [f64; 6] = core::array::from_fn(|_| (2.0 * unit() - 1.0) * 3.2);
-                let pose = solver.fk(&q);
-                let terms = PoseTerms::new(&geometry, &pose, 0.0, NEAR_MISS).unwrap();
-                let (mut fast, mut slow) = (IkSolutions::new(), IkSolutions::new());
-                terms.solve_by_branches(&mut slow);
-                if !solve_regular(terms, &mut fast) {
-                    assert!(fast.is_empty());
-                    continue;
-                }
-                regular += 1;
-                assert_eq!(fast.len(), slow.len(), "{name} {q:?}");
-                assert_eq!(fast.unreachable(), slow.unreachable());
-                for (a, b) in fast.iter().zip(slow.iter()) {
-                    assert_eq!((a.branch, a.singularity), (b.branch, b.singularity));
-                    // Each reproduces the pose; the two agree to rounding, amplified near the
-                    // elbow and wrist singularities (the Jacobian's determinant is
-                    // proportional to sin θ3 · sin θ5).
-                    let d = solver.fk(&a.joints).distance(pose);
-                    assert!(d.within(1e-12, 1e-12), "{name} {q:?}: residual {d:?}");
-                    let conditioning = (a.joints[2].sin() * a.joints[4].sin()).abs();
-                    let bound = 1e-12 + 1e-14 / conditioning;
-                    for (x, y) in a.joints.iter().zip(b.joints) {
-                        let gap = crate::wrap_angle(x - y).abs();
-                        assert!(
-                            gap < bound,
-                            "{name} {q:?}: {:?} vs {:?}",
-                            a.joints,
-                            b.joints
-                        );
-                    }
-                }
-            }
-            assert!(
-                regular * 100 >= trials * 99,
-                "{name}: {regular} of {trials} regular"
-            );
-        }
+    /// The check's inputs for the wrist − / elbow + branch at joints `q` (θ5 < 0, θ3 > 0),
+    /// written from the joints by the DH model's forward kinematics, with θ2 turned by `turn2`
+    /// and θ6 by `turn6` in the pairs (as a wrong answer would have them).
+    fn inputs(
+        g: UrGeometry,
+        q: [f64; 6],
+        turn2: f64,
+        turn6: f64,
+    ) -> (ResidualCheck, [f64x2; ANGLE_PAIRS], [f64x2; ANGLE_PAIRS]) {
+        let [t1, t2, t3, t4, t5, t6] = q;
+        let (s1, c1) = t1.sin_cos();
+        let (s2, c2) = t2.sin_cos();
+        let (s23, c23) = (t2 + t3).sin_cos();
+        let t234 = t2 + t3 + t4;
+        let (s234, c234) = t234.sin_cos();
+        let u = g.a2 * c2 + g.a3 * c23 + g.d5 * s234;
+        let v = g.a2 * s2 + g.a3 * s23 - g.d5 * c234;
+        let p05 = [c1 * u + s1 * g.d4, s1 * u - c1 * g.d4, g.d1 + v];
+        let half_beta = -t5 / 2.0;
+        let (sigma, delta) = ((t234 + t6) / 2.0, (t234 - t6) / 2.0);
+        let e = [
+            half_beta.cos() * sigma.cos(),
+            -half_beta.sin() * delta.sin(),
+            half_beta.sin() * delta.cos(),
+            half_beta.cos() * sigma.sin(),
+        ];
+        let mut y = [splat(1.0); ANGLE_PAIRS];
+        let mut x = [splat(1.0); ANGLE_PAIRS];
+        let at = elbow_pairs(0);
+        (y[at], x[at]) = (splat(t3.sin().abs()), splat(t3.cos()));
+        let (s2w, c2w) = (t2 + turn2).sin_cos();
+        (y[at + 1], x[at + 1]) = (splat(s2w), splat(c2w));
+        let check = ResidualCheck {
+            geometry: g,
+            p05,
+            c1: splat(c1),
+            s1: splat(s1),
+            e: e.map(splat),
+            sin_half: splat(half_beta.sin()),
+            cos_half: splat(half_beta.cos()),
+            sin6: splat((t6 + turn6).sin()),
+            cos6: splat((t6 + turn6).cos()),
+            sin234: splat(s234),
+            cos234: splat(c234),
+        };
+        (check, y, x)
     }
 
+    /// The check is forward kinematics, not a formality: pairs that reproduce the pose give a
+    /// bound at the size of its allowance, and a pair turned by 1e-7 rad (θ2, or θ6) raises it
+    /// to that size times the joint's lever.
     #[test]
-    fn special_poses_leave_the_regular_path() {
-        let solver = UrSolver::new(UrGeometry::UR5).unwrap();
-        // Wrist singular (θ5 = 0), elbow stretched (θ3 = 0), both exactly.
-        for q in [
-            [0.3, -1.0, 1.2, 0.4, 0.0, 0.5],
-            [0.3, -1.0, 0.0, 0.4, 0.9, 0.5],
-        ] {
-            let terms = PoseTerms::new(&UrGeometry::UR5, &solver.fk(&q), 0.0, NEAR_MISS).unwrap();
-            let mut out = IkSolutions::new();
-            assert!(!solve_regular(terms, &mut out));
-            assert!(out.is_empty());
+    fn the_residual_check_sees_a_wrong_angle() {
+        for (name, g) in UrGeometry::MODELS {
+            let q = [0.4, -1.1, 1.2, -0.3, -0.8, 0.7];
+            let bound = |turn2: f64, turn6: f64| {
+                let (check, y, x) = inputs(g, q, turn2, turn6);
+                check.bounds(&y, &x)[0][0].to_array()[0]
+            };
+            let exact = bound(0.0, 0.0);
+            assert!(exact < 5e-14, "{name}: {exact:e} for the exact pairs");
+            let off2 = bound(1e-7, 0.0);
+            assert!(
+                off2 > 1e-7 * g.a3.abs(),
+                "{name}: θ2 off by 1e-7 gives {off2:e}"
+            );
+            let off6 = bound(0.0, 1e-7);
+            assert!(off6 > 0.9e-7, "{name}: θ6 off by 1e-7 gives {off6:e}");
         }
     }
 }

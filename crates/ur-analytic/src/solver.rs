@@ -1,17 +1,19 @@
 //! `UrSolver`: the closed form wrapped with the chain's frames, joint limits and residuals.
 
-use chain::{Chain, JointLimits};
+use chain::{Chain, JointLimits, turns};
 use dq_core::UnitDualQuaternion;
 
 use crate::closed_form::{
-    solve_dh_at_theta1, solve_dh_into_with_near_miss, solve_dh_with_near_miss,
+    solve_dh_at_theta1, solve_dh_checked_into, solve_dh_into_with_near_miss,
+    solve_dh_with_near_miss,
 };
 use crate::refine::newton;
+use crate::residual::residual;
 use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, wrap_angle};
 
 /// Exact-path answers whose residual exceeds this get a Newton polish on the ideal chain.
 /// Only answers that sit on a reach boundary within the closed form's slack (stacked
-/// singularities) ever do; on random poses the closed form alone is at 4e-15.
+/// singularities) ever do: elsewhere the closed form is exact to rounding, far below this.
 const POLISH_ABOVE: f64 = 1e-13;
 
 /// An answer is returned only if it reproduces the pose to this (metres / radians). The
@@ -41,6 +43,9 @@ const ELBOW_NUDGE: f64 = 0.05;
 
 /// How far (radians) from a merged shoulder the refinement starts each of its two roots.
 const SHOULDER_NUDGE: f64 = 0.05;
+
+/// Residual a refinement restarted from a mirror image must reach to be kept.
+const MIRROR_CONVERGED: f64 = 1e-13;
 
 /// Miss (metres / radians) below which target correction hands over to Newton steps.
 const CORRECTED_ENOUGH: f64 = 1e-9;
@@ -81,7 +86,17 @@ impl JointMap {
 
     #[inline]
     pub(crate) fn dh_to_joints(&self, theta: &[f64; 6]) -> [f64; 6] {
-        core::array::from_fn(|i| wrap_angle(self.sign[i] * (theta[i] - self.offset[i])))
+        let mut q = [0.0; 6];
+        for (i, value) in q.iter_mut().enumerate() {
+            let v = self.sign[i] * (theta[i] - self.offset[i]);
+            // Already wrapped (as closed-form angles nearly always are): nothing to do.
+            *value = if -core::f64::consts::PI < v && v <= core::f64::consts::PI {
+                v
+            } else {
+                wrap_angle(v)
+            };
+        }
+        q
     }
 }
 
@@ -107,6 +122,9 @@ pub struct UrSolver {
     /// DH frame 6 → chain tip.
     dh_to_tip: UnitDualQuaternion,
     map: JointMap,
+    /// The chain's frames and joint values are the DH model's (identity frames and map):
+    /// the closed form's answers need no conversion.
+    plain: bool,
     limits: [JointLimits; 6],
     /// The true chain, when the solver was recognised in one that is not exactly ideal.
     refine_on: Option<Chain>,
@@ -138,6 +156,7 @@ impl UrSolver {
             base_to_dh: UnitDualQuaternion::IDENTITY,
             dh_to_tip: UnitDualQuaternion::IDENTITY,
             map: JointMap::IDENTITY,
+            plain: true,
             limits: UR_LIMITS,
             refine_on: None,
         })
@@ -283,29 +302,62 @@ impl UrSolver {
         } else {
             NEAR_MISS_EXACT
         };
-        solve_dh_into_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
+        if self.refine_on.is_some() {
+            solve_dh_into_with_near_miss(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
+        } else {
+            solve_dh_checked_into(&self.geometry, &pose_dh, theta6_dh, near_miss, sols);
+        }
         if sols.is_empty() {
             return;
         }
         match &self.refine_on {
             None => {
                 for s in sols.as_mut_slice() {
-                    s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
-                    if s.residual > POLISH_ABOVE {
+                    // The regular path bounds its answers' residuals itself; the others are
+                    // checked on the ideal chain.
+                    if s.residual.is_nan() {
+                        s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
+                    }
+                    let polished = s.residual > POLISH_ABOVE;
+                    if polished {
                         s.residual = newton(&self.ideal, &pose_dh, &mut s.joints);
                     }
-                    s.joints = self.map.dh_to_joints(&s.joints);
+                    if self.plain && !polished {
+                        // The closed form's angles lie in [−π, π]: only −π needs wrapping.
+                        for v in &mut s.joints {
+                            if *v == -core::f64::consts::PI {
+                                *v = core::f64::consts::PI;
+                            }
+                        }
+                    } else {
+                        s.joints = self.map.dh_to_joints(&s.joints);
+                    }
                 }
             }
             Some(chain) => *sols = self.refine_branches(chain, pose, theta6_dh, sols),
         }
-        let best = sols
-            .iter()
-            .map(|s| s.residual)
-            .fold(f64::INFINITY, f64::min);
-        let all_on_elbow_boundary = sols.iter().all(|s| s.singularity.elbow);
-        sols.retain(|s| s.residual <= ACCEPT_RESIDUAL && s.joints.iter().all(|v| v.is_finite()));
-        if sols.is_empty() {
+        // One pass: drop what misses the pose, bring the rest into the limits, keep what
+        // fits; remember enough to say why when nothing is kept.
+        let limits = self.limits;
+        // The exact path's answers are wrapped into (−π, π] by now: limits that hold that
+        // whole turn (UR's ±2π do) hold every one of them as it is.
+        let principal_inside = self.refine_on.is_none()
+            && limits
+                .iter()
+                .all(|l| l.lower <= -core::f64::consts::PI && core::f64::consts::PI <= l.upper);
+        let mut best = f64::INFINITY;
+        let mut all_on_elbow_boundary = true;
+        let mut any_reproduces = false;
+        sols.retain_mut(|s| {
+            best = best.min(s.residual);
+            all_on_elbow_boundary &= s.singularity.elbow;
+            if !(s.residual <= ACCEPT_RESIDUAL && s.joints.iter().all(|v| v.is_finite())) {
+                return false;
+            }
+            any_reproduces = true;
+            principal_inside || turns::into_limits(&mut s.joints, &limits)
+        });
+        if !any_reproduces {
             // Only boundary candidates that the polish could not bring onto the pose: the
             // pose is out of the elbow's reach by more than rounding.
             sols.set_unreachable(if all_on_elbow_boundary && self.refine_on.is_none() {
@@ -313,16 +365,7 @@ impl UrSolver {
             } else {
                 Unreachable::RefinementFailed { residual: best }
             });
-            return;
-        }
-        let limits = self.limits;
-        for s in sols.as_mut_slice() {
-            for (value, limit) in s.joints.iter_mut().zip(limits) {
-                *value = into_limits(*value, limit);
-            }
-        }
-        sols.retain(|s| s.joints.iter().zip(limits).all(|(v, l)| l.contains(*v)));
-        if sols.is_empty() {
+        } else if sols.is_empty() {
             sols.set_unreachable(Unreachable::OutsideJointLimits);
         }
     }
@@ -397,15 +440,49 @@ impl UrSolver {
             }
             let Some(mut s) = current else { continue };
             s.branch = branch;
+            let start = s.joints;
             s.residual = newton(chain, pose, &mut s.joints);
             best = best.min(s.residual);
-            let duplicate = out.iter().any(|o| {
-                o.joints
-                    .iter()
-                    .zip(s.joints)
-                    .all(|(a, b)| wrap_angle(a - b).abs() < DUPLICATE_GAP)
-            });
-            if !duplicate && s.residual <= ACCEPT_RESIDUAL {
+            let is_new = |s: &IkSolution, out: &IkSolutions| {
+                s.residual <= ACCEPT_RESIDUAL
+                    && !out.iter().any(|o| {
+                        o.joints
+                            .iter()
+                            .zip(s.joints)
+                            .all(|(a, b)| wrap_angle(a - b).abs() < DUPLICATE_GAP)
+                    })
+            };
+            if !is_new(&s, &out) {
+                // Near a singularity two nominal branches can refine to one true branch (or
+                // fail): start again from the start's mirror images, whose refinement keeps
+                // the other side of the merged elbow or wrist.
+                let dh = self.map.joints_to_dh(&start);
+                let mirrors = [
+                    self.geometry.with_elbow(&dh, -dh[2]),
+                    [
+                        dh[0],
+                        dh[1],
+                        dh[2],
+                        dh[3] + core::f64::consts::PI,
+                        -dh[4],
+                        dh[5] + core::f64::consts::PI,
+                    ],
+                ];
+                for mirror in mirrors {
+                    let mut again = IkSolution {
+                        joints: self.map.dh_to_joints(&mirror),
+                        ..s
+                    };
+                    again.residual = newton(chain, pose, &mut again.joints);
+                    // Kept only when it converged to rounding: a start on the far side of a
+                    // singularity can also stall a little off a pose it does not reach.
+                    if again.residual <= MIRROR_CONVERGED && is_new(&again, &out) {
+                        s = again;
+                        break;
+                    }
+                }
+            }
+            if is_new(&s, &out) {
                 out.push(s);
             }
         }
@@ -417,6 +494,9 @@ impl UrSolver {
 
     /// A pose in the chain's frames (base → tip) as the DH frames 0 → 6 see it.
     fn to_dh_frames(&self, pose: &UnitDualQuaternion) -> UnitDualQuaternion {
+        if self.plain {
+            return *pose;
+        }
         self.base_to_dh.inverse() * *pose * self.dh_to_tip.inverse()
     }
 
@@ -449,17 +529,63 @@ impl UrSolver {
         seed: &[f64; 6],
         weights: &[f64; 6],
     ) -> Option<IkSolution> {
-        let sols = self.solve_seeded(pose, seed);
-        sols.iter()
-            .map(|s| {
-                let mut s = *s;
-                for ((value, target), limit) in s.joints.iter_mut().zip(seed).zip(self.limits) {
-                    *value = nearest_turn(*value, *target, limit);
+        self.nearest_of(&self.solve_seeded(pose, seed), seed, weights)
+    }
+
+    /// The solution of `solutions` nearest `seed`, at its nearest 2π variants.
+    fn nearest_of(
+        &self,
+        solutions: &IkSolutions,
+        seed: &[f64; 6],
+        weights: &[f64; 6],
+    ) -> Option<IkSolution> {
+        let mut best = [0.0; 6];
+        let (index, _) = turns::nearest_solution(
+            solutions.iter().map(|s| &s.joints[..]),
+            seed,
+            weights,
+            &self.limits,
+            &mut best,
+        )?;
+        Some(IkSolution {
+            joints: best,
+            ..solutions.as_slice()[index]
+        })
+    }
+
+    /// Of `solutions` (answers of this solver), the one nearest `seed` as in
+    /// [`UrSolver::nearest`], as a list of one; empty, with the list's reason, when the list
+    /// is empty.
+    ///
+    /// ```
+    /// use ur_analytic::{UrGeometry, UrSolver};
+    /// let solver = UrSolver::new(UrGeometry::UR5).unwrap();
+    /// let q = [0.1, -1.2, 1.3, -0.4, 0.5, 0.6];
+    /// let mut sols = solver.solve(&solver.fk(&q));
+    /// sols.retain(|s| s.joints[2] < 0.0); // q's elbow branch removed
+    /// let one = solver.nearest_in(&sols, &q, &[1.0; 6]);
+    /// assert_eq!(one.len(), 1);
+    /// assert!(one.iter().all(|s| s.joints[2] < 0.0));
+    /// ```
+    #[must_use]
+    pub fn nearest_in(
+        &self,
+        solutions: &IkSolutions,
+        seed: &[f64; 6],
+        weights: &[f64; 6],
+    ) -> IkSolutions {
+        let mut out = IkSolutions::new();
+        match self.nearest_of(solutions, seed, weights) {
+            Some(best) => {
+                out.push(best);
+            }
+            None => {
+                if let Some(reason) = solutions.unreachable() {
+                    out.set_unreachable(reason);
                 }
-                (weighted_distance(&s.joints, seed, weights), s)
-            })
-            .min_by(|a, b| a.0.total_cmp(&b.0))
-            .map(|(_, s)| s)
+            }
+        }
+        out
     }
 
     /// Every 2π variant of every solution inside the joint limits (a UR joint spans ±2π, so a
@@ -476,19 +602,13 @@ impl UrSolver {
     #[must_use]
     pub fn all_turns(&self, solutions: &IkSolutions) -> Vec<IkSolution> {
         let mut out = Vec::new();
+        let mut scratch = [0.0; 6];
         for s in solutions {
-            let variants: [TurnVariants; 6] =
-                core::array::from_fn(|i| TurnVariants::of(s.joints[i], self.limits[i]));
-            let total: usize = variants.iter().map(|v| v.count).product();
-            for index in 0..total {
-                let mut rest = index;
-                let mut joints = s.joints;
-                for (j, v) in variants.iter().enumerate() {
-                    joints[j] = v.first + core::f64::consts::TAU * (rest % v.count) as f64;
-                    rest /= v.count;
-                }
-                out.push(IkSolution { joints, ..*s });
-            }
+            turns::for_each_turn(&s.joints, &self.limits, &mut scratch, |joints| {
+                let mut variant = *s;
+                variant.joints.copy_from_slice(joints);
+                out.push(variant);
+            });
         }
         out
     }
@@ -502,79 +622,20 @@ impl UrSolver {
         refine_on: Option<Chain>,
     ) -> Result<Self, UrError> {
         geometry.validate()?;
+        let plain = map == JointMap::IDENTITY
+            && base_to_dh == UnitDualQuaternion::IDENTITY
+            && dh_to_tip == UnitDualQuaternion::IDENTITY;
         Ok(Self {
             geometry,
             ideal: dh_chain(&geometry)?,
             base_to_dh,
             dh_to_tip,
             map,
+            plain,
             limits,
             refine_on,
         })
     }
-}
-
-/// The 2π variants of one joint value inside its limits: `first + 2πk`, `k < count`.
-struct TurnVariants {
-    first: f64,
-    count: usize,
-}
-
-impl TurnVariants {
-    fn of(value: f64, limits: JointLimits) -> Self {
-        if !(limits.lower.is_finite() && limits.upper.is_finite()) {
-            return Self {
-                first: value,
-                count: 1,
-            };
-        }
-        let tau = core::f64::consts::TAU;
-        let first = value + tau * ((limits.lower - value) / tau).ceil();
-        let mut count = 0;
-        while first + tau * count as f64 <= limits.upper {
-            count += 1;
-        }
-        Self { first, count }
-    }
-}
-
-/// Brings `value` into `limits` by whole turns when it lies outside, choosing the variant
-/// nearest the original; returns it unchanged when no variant fits (the caller drops it).
-fn into_limits(value: f64, limits: JointLimits) -> f64 {
-    if limits.contains(value) {
-        return value;
-    }
-    nearest_turn(value, value, limits)
-}
-
-/// The 2π variant of `value` inside `limits` nearest `target` (or `value` itself when none
-/// fits or the limits are unbounded).
-fn nearest_turn(value: f64, target: f64, limits: JointLimits) -> f64 {
-    let tau = core::f64::consts::TAU;
-    let near = value + tau * ((target - value) / tau).round();
-    let candidates = [near - tau, near, near + tau];
-    let bounded = limits.lower.is_finite() || limits.upper.is_finite();
-    let mut best = if bounded && !limits.contains(value) {
-        f64::NAN
-    } else {
-        value
-    };
-    for c in candidates {
-        if limits.contains(c) && (best.is_nan() || (c - target).abs() < (best - target).abs()) {
-            best = c;
-        }
-    }
-    if best.is_nan() { value } else { best }
-}
-
-fn weighted_distance(a: &[f64; 6], b: &[f64; 6], w: &[f64; 6]) -> f64 {
-    (0..6).map(|i| w[i] * (a[i] - b[i]) * (a[i] - b[i])).sum()
-}
-
-/// The larger of the translation error and the rotation angle between two poses.
-pub(crate) fn residual(a: &UnitDualQuaternion, b: &UnitDualQuaternion) -> f64 {
-    let d = a.distance(*b);
-    d.rotation.max(d.translation)
 }
 
 /// FK of a six-joint chain from a fixed-size vector (the length always matches).
