@@ -71,7 +71,17 @@ pub fn round_trip(chain: &Chain, solver: &GenericSolver, q: &[f64; 6]) -> Result
     round_trip_within(chain, solver, q, 1e-8)
 }
 
-/// [`round_trip`] with the generating joints found within `found_within` (radians).
+/// The smallest singular value of the geometric Jacobian at `q`: how strongly the pose pins
+/// the joints there (a joint error `δ` moves the pose by at least `σ_min · δ`).
+pub fn smallest_singular_value(chain: &Chain, q: &[f64; 6]) -> Result<f64, String> {
+    let mut columns = [[0.0; 6]; 6];
+    chain.jacobian(q, &mut columns).map_err(|e| e.to_string())?;
+    let j = nalgebra::Matrix6::from_fn(|r, c| columns[c][r]);
+    Ok(j.singular_values().min())
+}
+
+/// [`round_trip`] with the generating joints found within `found_within` (radians), or
+/// within what the Jacobian's conditioning at `q` allows where that is looser.
 pub fn round_trip_within(
     chain: &Chain,
     solver: &GenericSolver,
@@ -107,11 +117,17 @@ pub fn round_trip_within(
             return Err(format!("solution {n} {:?} is a duplicate", s.q));
         }
     }
-    let nearest = nearest_gap(found.iter().map(|s| &s.q), q);
-    if nearest > found_within {
+    // Where the pose pins the joints loosely (near a singularity) or not at all (a joint left
+    // free), the generating joints are found only as well as the Jacobian's conditioning
+    // allows, and only when the free joints take their values from the seed.
+    let mut seeded = subproblem::JointSolutions::new();
+    solver.solve_into(&pose, q, &mut seeded);
+    let bound = found_within.max(RESIDUAL_TOLERANCE / smallest_singular_value(chain, q)?);
+    let nearest = nearest_gap(seeded.iter().map(|s| &s.q), q);
+    if nearest > bound {
         return Err(format!(
-            "generating joints {q:?} not found (nearest at {nearest:e}) among {:?}",
-            found.as_slice()
+            "generating joints {q:?} not found (nearest at {nearest:e}, bound {bound:e}) among {:?}",
+            seeded.as_slice()
         ));
     }
     Ok(found.len())
