@@ -52,14 +52,14 @@ pub enum CollideError {
         message: String,
     },
     /// A mesh file was read but is not a valid mesh of a supported format.
-    #[error("link `{link}`: mesh {path}: {message}")]
+    #[error("link `{link}`: mesh {path}: {source}")]
     MeshFormat {
         /// The link whose collision element names the mesh.
         link: String,
         /// The resolved path.
         path: PathBuf,
-        /// What is wrong, with the line or byte offset where known.
-        message: String,
+        /// What is wrong, with the line or triangle where known.
+        source: MeshError,
     },
     /// A mesh URI could not be resolved to a file.
     #[error("bad mesh URI `{uri}`: {message}")]
@@ -123,4 +123,154 @@ pub enum CollideError {
         /// The value given.
         value: f64,
     },
+}
+
+/// Where in a mesh file a problem was found.
+///
+/// ```
+/// use collide::MeshPlace;
+/// assert_eq!(MeshPlace::Line(4).to_string(), "line 4");
+/// assert_eq!(MeshPlace::Triangle { index: 2, byte: 184 }.to_string(), "triangle 2 (byte 184)");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MeshPlace {
+    /// A line of a text format (ASCII STL, OBJ), counted from 1.
+    Line(usize),
+    /// A triangle of a binary STL, counted from 0, and the byte offset its record starts at.
+    Triangle {
+        /// Position of the triangle in the file.
+        index: usize,
+        /// Byte offset of the triangle's 50-byte record.
+        byte: usize,
+    },
+}
+
+impl std::fmt::Display for MeshPlace {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Line(line) => write!(f, "line {line}"),
+            Self::Triangle { index, byte } => write!(f, "triangle {index} (byte {byte})"),
+        }
+    }
+}
+
+/// What is wrong with a mesh file or its contents, and where
+/// ([`TriangleMesh`](crate::TriangleMesh)'s readers).
+///
+/// ```
+/// use collide::{MeshError, MeshPlace, TriangleMesh};
+/// let err = TriangleMesh::from_obj_str("v 0 0 0\nf 1 2 3\n").unwrap_err();
+/// assert_eq!(err, MeshError::FaceIndexOutOfRange { line: 2, index: 2, vertices: 1 });
+/// assert!(err.to_string().contains("line 2"));
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    /// The file could not be read.
+    #[error("cannot read mesh file {path}: {message}")]
+    Io {
+        /// The path that was given.
+        path: PathBuf,
+        /// The operating system's message.
+        message: String,
+    },
+    /// The file's extension is not one of the supported formats.
+    #[error("unsupported mesh format `{extension}` of {path} (supported: .stl, .obj)")]
+    UnsupportedFormat {
+        /// The path that was given.
+        path: PathBuf,
+        /// Its extension, lower-cased (empty if none).
+        extension: String,
+    },
+    /// A text format (ASCII STL, OBJ) is not valid UTF-8.
+    #[error("{format} text is not valid UTF-8 at byte {byte}")]
+    NotUtf8 {
+        /// `"ASCII STL"` or `"OBJ"`.
+        format: &'static str,
+        /// Byte offset of the first invalid sequence.
+        byte: usize,
+    },
+    /// Neither a binary STL (size does not match the header's triangle count) nor an ASCII
+    /// STL (does not start with `solid`).
+    #[error(
+        "not an STL file: binary header announces {announced} triangles ({expected} bytes) but the file has {actual} bytes, and it does not start with `solid`"
+    )]
+    NotStl {
+        /// Triangle count in the binary header.
+        announced: u32,
+        /// File size that count implies.
+        expected: u64,
+        /// Actual file size.
+        actual: usize,
+    },
+    /// Too short to hold a binary STL header and does not start with `solid`.
+    #[error("not an STL file: only {bytes} bytes")]
+    TooShort {
+        /// Actual file size.
+        bytes: usize,
+    },
+    /// A vertex coordinate is NaN or infinite.
+    #[error("{at}: non-finite vertex {vertex:?}")]
+    NonFiniteVertex {
+        /// Where the vertex is.
+        at: MeshPlace,
+        /// The vertex as read.
+        vertex: [f64; 3],
+    },
+    /// More distinct vertices than a 32-bit index can address.
+    #[error("{at}: more than 2^32 distinct vertices")]
+    TooManyVertices {
+        /// Where the limit was passed.
+        at: MeshPlace,
+    },
+    /// A vertex line has fewer than three coordinates.
+    #[error("line {line}: expected three coordinates")]
+    MissingCoordinate {
+        /// The line, counted from 1.
+        line: usize,
+    },
+    /// A coordinate is not a number.
+    #[error("line {line}: bad coordinate `{word}`")]
+    BadCoordinate {
+        /// The line, counted from 1.
+        line: usize,
+        /// The text that is not a number.
+        word: String,
+    },
+    /// An ASCII STL facet does not have exactly three vertices.
+    #[error("line {line}: a facet has {count} vertices, expected 3")]
+    FacetVertexCount {
+        /// The `endloop` line, counted from 1.
+        line: usize,
+        /// How many vertices the facet had.
+        count: usize,
+    },
+    /// An OBJ face index is not an integer.
+    #[error("line {line}: bad face index `{word}`")]
+    BadFaceIndex {
+        /// The line, counted from 1.
+        line: usize,
+        /// The face entry as written.
+        word: String,
+    },
+    /// An OBJ face index is zero or names a vertex not (yet) defined.
+    #[error("line {line}: face index {index} out of range (1..={vertices} vertices so far)")]
+    FaceIndexOutOfRange {
+        /// The line, counted from 1.
+        line: usize,
+        /// The index as written (negative: relative to the end).
+        index: i64,
+        /// Vertices defined before this line.
+        vertices: usize,
+    },
+    /// An OBJ face has fewer than three vertices.
+    #[error("line {line}: a face has {count} vertices, expected at least 3")]
+    FaceTooSmall {
+        /// The line, counted from 1.
+        line: usize,
+        /// How many vertices the face had.
+        count: usize,
+    },
+    /// No non-degenerate triangle is left after welding.
+    #[error("the mesh has no (non-degenerate) triangles")]
+    NoTriangles,
 }

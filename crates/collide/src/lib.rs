@@ -45,7 +45,7 @@ mod query;
 mod shape;
 
 pub use acm::{AllowedCollisionMatrix, DisableReason};
-pub use error::CollideError;
+pub use error::{CollideError, MeshError, MeshPlace};
 pub use filter::Verdict;
 pub use generate::AcmReport;
 pub use mesh::TriangleMesh;

@@ -3,6 +3,8 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use crate::error::{MeshError, MeshPlace};
+
 /// A triangle mesh: vertices and counter-clockwise (outward) index triples.
 ///
 /// Readers weld vertices with bit-identical coordinates and drop degenerate triangles
@@ -31,9 +33,9 @@ struct Welder {
 }
 
 impl Welder {
-    fn vertex(&mut self, p: [f64; 3]) -> Result<u32, String> {
+    fn vertex(&mut self, p: [f64; 3], at: MeshPlace) -> Result<u32, MeshError> {
         if !p.iter().all(|c| c.is_finite()) {
-            return Err(format!("non-finite vertex {p:?}"));
+            return Err(MeshError::NonFiniteVertex { at, vertex: p });
         }
         // +0.0 and -0.0 are the same point.
         let key = p.map(|c| (c + 0.0).to_bits());
@@ -41,17 +43,17 @@ impl Welder {
             return Ok(i);
         }
         let i = u32::try_from(self.mesh.vertices.len())
-            .map_err(|_| "more than 2^32 vertices".to_owned())?;
+            .map_err(|_| MeshError::TooManyVertices { at })?;
         self.mesh.vertices.push(p);
         self.index.insert(key, i);
         Ok(i)
     }
 
-    fn triangle(&mut self, corners: [[f64; 3]; 3]) -> Result<(), String> {
+    fn triangle(&mut self, corners: [[f64; 3]; 3], at: MeshPlace) -> Result<(), MeshError> {
         let t = [
-            self.vertex(corners[0])?,
-            self.vertex(corners[1])?,
-            self.vertex(corners[2])?,
+            self.vertex(corners[0], at)?,
+            self.vertex(corners[1], at)?,
+            self.vertex(corners[2], at)?,
         ];
         self.push(t);
         Ok(())
@@ -63,24 +65,29 @@ impl Welder {
         }
     }
 
-    fn finish(self) -> Result<TriangleMesh, String> {
+    fn finish(self) -> Result<TriangleMesh, MeshError> {
         if self.mesh.triangles.is_empty() {
-            Err("the mesh has no (non-degenerate) triangles".to_owned())
+            Err(MeshError::NoTriangles)
         } else {
             Ok(self.mesh)
         }
     }
 }
 
+/// Bytes of a binary STL header (80 free bytes and the triangle count).
+const STL_HEADER: usize = 84;
+/// Bytes of one binary STL triangle record (normal, three corners, attribute count).
+const STL_RECORD: usize = 50;
+
 impl TriangleMesh {
     /// Reads an STL file's contents, binary or ASCII (binary when the size matches the
     /// triangle count in the header exactly, otherwise ASCII if it starts with `solid`).
     ///
     /// # Errors
-    /// A message naming the byte offset or line of the first problem.
+    /// A [`MeshError`] naming the triangle (binary) or line (ASCII) of the first problem.
     ///
     /// ```
-    /// use collide::TriangleMesh;
+    /// use collide::{MeshError, TriangleMesh};
     /// let mut stl = vec![0u8; 80];
     /// stl.extend_from_slice(&1u32.to_le_bytes());
     /// for v in [[0.0f32; 3], [0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
@@ -89,16 +96,20 @@ impl TriangleMesh {
     /// stl.extend_from_slice(&[0, 0]);
     /// let mesh = TriangleMesh::from_stl_bytes(&stl).unwrap();
     /// assert_eq!(mesh.vertices[1], [1.0, 0.0, 0.0]);
-    /// assert!(TriangleMesh::from_stl_bytes(b"garbage").is_err());
+    /// assert_eq!(TriangleMesh::from_stl_bytes(b"garbage"), Err(MeshError::TooShort { bytes: 7 }));
     /// ```
-    pub fn from_stl_bytes(bytes: &[u8]) -> Result<Self, String> {
+    pub fn from_stl_bytes(bytes: &[u8]) -> Result<Self, MeshError> {
         let count = bytes
-            .get(80..84)
+            .get(80..STL_HEADER)
             .and_then(|b| <[u8; 4]>::try_from(b).ok())
             .map(u32::from_le_bytes);
         if let Some(n) = count {
-            if (n as usize).checked_mul(50).and_then(|b| b.checked_add(84)) == Some(bytes.len()) {
-                return Self::from_binary_stl(bytes, n as usize);
+            if (n as usize)
+                .checked_mul(STL_RECORD)
+                .and_then(|b| b.checked_add(STL_HEADER))
+                == Some(bytes.len())
+            {
+                return Self::from_binary_stl(bytes);
             }
         }
         let trimmed = bytes
@@ -109,64 +120,62 @@ impl TriangleMesh {
             .get(trimmed..)
             .is_some_and(|b| b.starts_with(b"solid"))
         {
-            let text = std::str::from_utf8(bytes)
-                .map_err(|e| format!("ASCII STL is not valid UTF-8 at byte {}", e.valid_up_to()))?;
+            let text = std::str::from_utf8(bytes).map_err(|e| MeshError::NotUtf8 {
+                format: "ASCII STL",
+                byte: e.valid_up_to(),
+            })?;
             return Self::from_ascii_stl(text);
         }
         Err(match count {
-            Some(n) => format!(
-                "not an STL file: binary header announces {n} triangles ({} bytes) but the file has {} bytes, and it does not start with `solid`",
-                84 + 50 * u64::from(n),
-                bytes.len()
-            ),
-            None => format!("not an STL file: only {} bytes", bytes.len()),
+            Some(n) => MeshError::NotStl {
+                announced: n,
+                expected: STL_HEADER as u64 + STL_RECORD as u64 * u64::from(n),
+                actual: bytes.len(),
+            },
+            None => MeshError::TooShort { bytes: bytes.len() },
         })
     }
 
-    fn from_binary_stl(bytes: &[u8], n: usize) -> Result<Self, String> {
+    /// The records of a binary STL whose size has been checked against its header.
+    fn from_binary_stl(bytes: &[u8]) -> Result<Self, MeshError> {
         let mut welder = Welder::default();
-        for k in 0..n {
-            let start = 84 + 50 * k + 12;
+        let records = bytes.get(STL_HEADER..).unwrap_or_default();
+        for (k, record) in records.chunks_exact(STL_RECORD).enumerate() {
             let mut corners = [[0.0; 3]; 3];
-            for (v, corner) in corners.iter_mut().enumerate() {
-                for (c, slot) in corner.iter_mut().enumerate() {
-                    let at = start + 12 * v + 4 * c;
-                    let raw = bytes
-                        .get(at..at + 4)
-                        .and_then(|b| <[u8; 4]>::try_from(b).ok())
-                        .ok_or_else(|| format!("truncated triangle {k} at byte {at}"))?;
-                    *slot = f64::from(f32::from_le_bytes(raw));
-                }
+            // The record starts with the facet normal (12 bytes), which is recomputed.
+            let mut words = record[12..48].chunks_exact(4);
+            for slot in corners.iter_mut().flatten() {
+                let raw = words
+                    .next()
+                    .and_then(|b| <[u8; 4]>::try_from(b).ok())
+                    .unwrap_or_default();
+                *slot = f64::from(f32::from_le_bytes(raw));
             }
-            welder
-                .triangle(corners)
-                .map_err(|e| format!("triangle {k} (byte {}): {e}", 84 + 50 * k))?;
+            let at = MeshPlace::Triangle {
+                index: k,
+                byte: STL_HEADER + STL_RECORD * k,
+            };
+            welder.triangle(corners, at)?;
         }
         welder.finish()
     }
 
-    fn from_ascii_stl(text: &str) -> Result<Self, String> {
+    fn from_ascii_stl(text: &str) -> Result<Self, MeshError> {
         let mut welder = Welder::default();
         let mut corners = Vec::with_capacity(3);
-        for (line_no, line) in text.lines().enumerate() {
-            let mut words = line.split_whitespace();
+        for (line_no, text_line) in text.lines().enumerate() {
+            let line = line_no + 1;
+            let mut words = text_line.split_whitespace();
             match words.next() {
-                Some("vertex") => {
-                    let p =
-                        parse_xyz(&mut words).map_err(|e| format!("line {}: {e}", line_no + 1))?;
-                    corners.push(p);
-                }
+                Some("vertex") => corners.push(parse_xyz(&mut words, line)?),
                 Some("endloop") => {
-                    if corners.len() != 3 {
-                        return Err(format!(
-                            "line {}: a facet has {} vertices, expected 3",
-                            line_no + 1,
-                            corners.len()
-                        ));
-                    }
-                    welder
-                        .triangle([corners[0], corners[1], corners[2]])
-                        .map_err(|e| format!("line {}: {e}", line_no + 1))?;
+                    let &[a, b, c] = corners.as_slice() else {
+                        return Err(MeshError::FacetVertexCount {
+                            line,
+                            count: corners.len(),
+                        });
+                    };
+                    welder.triangle([a, b, c], MeshPlace::Line(line))?;
                     corners.clear();
                 }
                 _ => {}
@@ -179,45 +188,58 @@ impl TriangleMesh {
     /// `i/t/n` forms, negative indices relative to the end); polygons are fanned.
     ///
     /// # Errors
-    /// A message naming the line of the first problem.
+    /// A [`MeshError`] naming the line of the first problem.
     ///
     /// ```
-    /// use collide::TriangleMesh;
+    /// use collide::{MeshError, TriangleMesh};
     /// let quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     /// assert_eq!(TriangleMesh::from_obj_str(quad).unwrap().triangles.len(), 2);
-    /// assert!(TriangleMesh::from_obj_str("f 1 2 9\n").is_err());
+    /// assert!(matches!(
+    ///     TriangleMesh::from_obj_str("f 1 2 9\n"),
+    ///     Err(MeshError::FaceIndexOutOfRange { line: 1, index: 1, vertices: 0 })
+    /// ));
     /// ```
-    pub fn from_obj_str(text: &str) -> Result<Self, String> {
+    pub fn from_obj_str(text: &str) -> Result<Self, MeshError> {
         let mut positions: Vec<[f64; 3]> = Vec::new();
         let mut welder = Welder::default();
         let mut face = Vec::new();
-        for (line_no, line) in text.lines().enumerate() {
-            let err = |e: String| format!("line {}: {e}", line_no + 1);
-            let mut words = line.split_whitespace();
+        for (line_no, text_line) in text.lines().enumerate() {
+            let line = line_no + 1;
+            let mut words = text_line.split_whitespace();
             match words.next() {
-                Some("v") => positions.push(parse_xyz(&mut words).map_err(err)?),
+                Some("v") => positions.push(parse_xyz(&mut words, line)?),
                 Some("f") => {
                     face.clear();
                     for w in words {
                         let first = w.split('/').next().unwrap_or("");
-                        let i: i64 = first
-                            .parse()
-                            .map_err(|_| err(format!("bad face index `{w}`")))?;
-                        let n = positions.len() as i64;
-                        let resolved = if i > 0 { i - 1 } else { n + i };
-                        if i == 0 || resolved < 0 || resolved >= n {
-                            return Err(err(format!(
-                                "face index {i} out of range (1..={n} vertices so far)"
-                            )));
-                        }
-                        let p = positions
-                            .get(resolved as usize)
+                        let index: i64 = first.parse().map_err(|_| MeshError::BadFaceIndex {
+                            line,
+                            word: w.to_owned(),
+                        })?;
+                        let resolved = if index > 0 {
+                            usize::try_from(index - 1).ok()
+                        } else if index < 0 {
+                            usize::try_from(index.unsigned_abs())
+                                .ok()
+                                .and_then(|back| positions.len().checked_sub(back))
+                        } else {
+                            None
+                        };
+                        let p = resolved
+                            .and_then(|i| positions.get(i))
                             .copied()
-                            .ok_or_else(|| err(format!("face index {i} out of range")))?;
-                        face.push(welder.vertex(p).map_err(err)?);
+                            .ok_or(MeshError::FaceIndexOutOfRange {
+                                line,
+                                index,
+                                vertices: positions.len(),
+                            })?;
+                        face.push(welder.vertex(p, MeshPlace::Line(line))?);
                     }
                     if face.len() < 3 {
-                        return Err(err(format!("a face has {} vertices", face.len())));
+                        return Err(MeshError::FaceTooSmall {
+                            line,
+                            count: face.len(),
+                        });
                     }
                     for k in 1..face.len() - 1 {
                         welder.push([face[0], face[k], face[k + 1]]);
@@ -232,33 +254,37 @@ impl TriangleMesh {
     /// Reads a mesh file, choosing the format by extension (`.stl`, `.obj`, any case).
     ///
     /// # Errors
-    /// `Err((true, message))` if the file cannot be read, `Err((false, message))` if its
-    /// contents are not a valid mesh or the extension is not supported.
+    /// [`MeshError::Io`] if the file cannot be read, [`MeshError::UnsupportedFormat`] for
+    /// another extension, otherwise what the format's reader reports.
     ///
     /// ```
-    /// use collide::TriangleMesh;
-    /// assert!(matches!(TriangleMesh::read(std::path::Path::new("/no/such.stl")), Err((true, _))));
+    /// use collide::{MeshError, TriangleMesh};
+    /// let err = TriangleMesh::read(std::path::Path::new("/no/such.stl")).unwrap_err();
+    /// assert!(matches!(err, MeshError::Io { .. }));
     /// ```
-    pub fn read(path: &Path) -> Result<Self, (bool, String)> {
-        let ext = path
+    pub fn read(path: &Path) -> Result<Self, MeshError> {
+        let extension = path
             .extension()
             .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        let bytes = std::fs::read(path).map_err(|e| (true, e.to_string()))?;
-        match ext.as_deref() {
-            Some("stl") => Self::from_stl_bytes(&bytes).map_err(|e| (false, e)),
-            Some("obj") => {
-                let text = String::from_utf8(bytes)
-                    .map_err(|_| (false, "OBJ file is not valid UTF-8".to_owned()))?;
-                Self::from_obj_str(&text).map_err(|e| (false, e))
+            .map(str::to_ascii_lowercase)
+            .unwrap_or_default();
+        let bytes = std::fs::read(path).map_err(|e| MeshError::Io {
+            path: path.to_owned(),
+            message: e.to_string(),
+        })?;
+        match extension.as_str() {
+            "stl" => Self::from_stl_bytes(&bytes),
+            "obj" => {
+                let text = String::from_utf8(bytes).map_err(|e| MeshError::NotUtf8 {
+                    format: "OBJ",
+                    byte: e.utf8_error().valid_up_to(),
+                })?;
+                Self::from_obj_str(&text)
             }
-            other => Err((
-                false,
-                format!(
-                    "unsupported mesh format `{}` (supported: .stl, .obj)",
-                    other.unwrap_or("")
-                ),
-            )),
+            _ => Err(MeshError::UnsupportedFormat {
+                path: path.to_owned(),
+                extension,
+            }),
         }
     }
 
@@ -336,11 +362,18 @@ impl TriangleMesh {
     }
 }
 
-fn parse_xyz<'a>(words: &mut impl Iterator<Item = &'a str>) -> Result<[f64; 3], String> {
+/// Three coordinates from the words after a `vertex` / `v` keyword on `line`.
+fn parse_xyz<'a>(
+    words: &mut impl Iterator<Item = &'a str>,
+    line: usize,
+) -> Result<[f64; 3], MeshError> {
     let mut p = [0.0; 3];
     for slot in &mut p {
-        let w = words.next().ok_or("expected three coordinates")?;
-        *slot = w.parse().map_err(|_| format!("bad coordinate `{w}`"))?;
+        let w = words.next().ok_or(MeshError::MissingCoordinate { line })?;
+        *slot = w.parse().map_err(|_| MeshError::BadCoordinate {
+            line,
+            word: w.to_owned(),
+        })?;
     }
     Ok(p)
 }

@@ -11,7 +11,7 @@ use urdf_rs::Robot;
 use crate::acm::{AllowedCollisionMatrix, DisableReason};
 use crate::convert::{pose, urdf_origin};
 use crate::shape::{Geometry, Part};
-use crate::{CollideError, PackageMap, TriangleMesh};
+use crate::{CollideError, MeshError, PackageMap, TriangleMesh};
 
 /// How triangle meshes take part in queries.
 ///
@@ -771,20 +771,17 @@ fn urdf_geometry(
         urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
         urdf_rs::Geometry::Mesh { filename, scale } => {
             let path = packages.resolve(filename, urdf_dir)?;
-            let mesh = TriangleMesh::read(&path).map_err(|(io, message)| {
-                if io {
-                    CollideError::MeshFile {
-                        link: link.to_owned(),
-                        path: path.clone(),
-                        message,
-                    }
-                } else {
-                    CollideError::MeshFormat {
-                        link: link.to_owned(),
-                        path: path.clone(),
-                        message,
-                    }
-                }
+            let mesh = TriangleMesh::read(&path).map_err(|e| match e {
+                MeshError::Io { message, .. } => CollideError::MeshFile {
+                    link: link.to_owned(),
+                    path: path.clone(),
+                    message,
+                },
+                source => CollideError::MeshFormat {
+                    link: link.to_owned(),
+                    path: path.clone(),
+                    source,
+                },
             })?;
             let scale = scale.map_or([1.0; 3], |s| s.0);
             if !scale.iter().all(|s| s.is_finite() && *s != 0.0) {

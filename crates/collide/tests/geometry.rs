@@ -3,7 +3,9 @@
 
 mod common;
 
-use collide::{CollideError, CollisionModel, Geometry, MeshMode, PackageMap, TriangleMesh};
+use collide::{
+    CollideError, CollisionModel, Geometry, MeshError, MeshMode, MeshPlace, PackageMap, TriangleMesh,
+};
 use common::{ascii_stl, binary_stl, box_mesh, grooved_cylinder, temp_dir};
 use dq_core::{Quaternion, UnitDualQuaternion};
 
@@ -333,9 +335,45 @@ fn mesh_readers_agree_and_scale() {
     // Malformed inputs are errors that say where.
     let err = TriangleMesh::from_stl_bytes(b"solid x\nfacet\nouter loop\nvertex 0 0\nendloop\n")
         .unwrap_err();
-    assert!(err.contains("line 4"), "{err}");
+    assert_eq!(err, MeshError::MissingCoordinate { line: 4 });
+    assert!(err.to_string().contains("line 4"), "{err}");
     let err = TriangleMesh::from_obj_str("v 0 0 0\nf 1 2 3\n").unwrap_err();
-    assert!(err.contains("line 2"), "{err}");
+    assert_eq!(
+        err,
+        MeshError::FaceIndexOutOfRange {
+            line: 2,
+            index: 2,
+            vertices: 1
+        }
+    );
+    assert!(err.to_string().contains("line 2"), "{err}");
+    let err = TriangleMesh::from_obj_str("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 -1\n").unwrap_err();
+    assert_eq!(err, MeshError::FaceTooSmall { line: 4, count: 2 });
+    let err = TriangleMesh::from_obj_str("v 0 0 x\n").unwrap_err();
+    assert_eq!(
+        err,
+        MeshError::BadCoordinate {
+            line: 1,
+            word: "x".to_owned()
+        }
+    );
+    let err = TriangleMesh::from_obj_str("v 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\n").unwrap_err();
+    assert_eq!(err, MeshError::NoTriangles);
+    let mut nan_stl = binary_stl(&cube);
+    nan_stl[84 + 50 + 12..84 + 50 + 16].copy_from_slice(&f32::NAN.to_le_bytes());
+    assert!(matches!(
+        TriangleMesh::from_stl_bytes(&nan_stl),
+        Err(MeshError::NonFiniteVertex {
+            at: MeshPlace::Triangle { index: 1, byte: 134 },
+            ..
+        })
+    ));
+    let mut short = binary_stl(&cube);
+    short.pop();
+    assert!(matches!(
+        TriangleMesh::from_stl_bytes(&short),
+        Err(MeshError::NotStl { .. })
+    ));
 }
 
 #[test]
