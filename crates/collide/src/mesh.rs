@@ -225,14 +225,13 @@ impl TriangleMesh {
                         } else {
                             None
                         };
-                        let p = resolved
-                            .and_then(|i| positions.get(i))
-                            .copied()
-                            .ok_or(MeshError::FaceIndexOutOfRange {
+                        let p = resolved.and_then(|i| positions.get(i)).copied().ok_or(
+                            MeshError::FaceIndexOutOfRange {
                                 line,
                                 index,
                                 vertices: positions.len(),
-                            })?;
+                            },
+                        )?;
                         face.push(welder.vertex(p, MeshPlace::Line(line))?);
                     }
                     if face.len() < 3 {

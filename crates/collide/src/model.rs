@@ -125,7 +125,7 @@ pub(crate) struct Object {
 /// objects and static obstacles, an allowed-collision matrix, and a safety padding.
 ///
 /// Build it once, then query configurations with a reusable [`Scratch`](crate::Scratch)
-/// ([`CollisionModel::collides`], [`CollisionModel::colliding_pairs`],
+/// ([`CollisionModel::first_collision`], [`CollisionModel::colliding_pairs`],
 /// [`CollisionModel::distance`], [`CollisionModel::check`]); queries do not allocate.
 ///
 /// Links welded by fixed joints form one rigid body (the chain's links with equal

@@ -20,7 +20,7 @@ use crate::shape::Part;
 /// # let chain = chain::Chain::from_urdf_file(path, Some("base"), Some("tool0")).unwrap();
 /// # let model = collide::CollisionModel::from_urdf_file(path, &chain, &collide::PackageMap::new(), collide::MeshMode::Exact).unwrap();
 /// let mut scratch = model.scratch();
-/// assert!(model.collides(&[0.0; 6], &mut scratch).unwrap().is_none());
+/// assert!(model.first_collision(&[0.0; 6], &mut scratch).unwrap().is_none());
 /// ```
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
@@ -269,7 +269,7 @@ impl CollisionModel {
         best
     }
 
-    /// Whether `q` collides, answering with the first colliding pair in pair order
+    /// The first colliding pair of `q` in pair order, `None` if `q` is collision-free
     /// (early-out). Deterministic.
     ///
     /// # Errors
@@ -282,11 +282,11 @@ impl CollisionModel {
     /// # let model = collide::CollisionModel::from_urdf_file(path, &chain, &collide::PackageMap::new(), collide::MeshMode::Exact).unwrap();
     /// let mut scratch = model.scratch();
     /// // Elbow folded back onto the upper arm.
-    /// let hit = model.collides(&[0.0, -1.57, 3.1, 0.0, 0.0, 0.0], &mut scratch).unwrap();
+    /// let hit = model.first_collision(&[0.0, -1.57, 3.1, 0.0, 0.0, 0.0], &mut scratch).unwrap();
     /// assert!(hit.is_some());
-    /// assert!(model.collides(&[0.0; 5], &mut scratch).is_err());
+    /// assert!(model.first_collision(&[0.0; 5], &mut scratch).is_err());
     /// ```
-    pub fn collides(
+    pub fn first_collision(
         &self,
         q: &[f64],
         scratch: &mut Scratch,
@@ -302,7 +302,7 @@ impl CollisionModel {
     /// Every colliding pair at `q`, in pair order (written into the scratch).
     ///
     /// # Errors
-    /// As [`CollisionModel::collides`].
+    /// As [`CollisionModel::first_collision`].
     ///
     /// ```
     /// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5.urdf");
@@ -333,7 +333,7 @@ impl CollisionModel {
     /// (branch and bound on the bounding boxes).
     ///
     /// # Errors
-    /// As [`CollisionModel::collides`].
+    /// As [`CollisionModel::first_collision`].
     ///
     /// ```
     /// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5.urdf");
@@ -369,7 +369,7 @@ impl CollisionModel {
     /// Collision verdict, all colliding pairs, minimum distance and closest pair at `q`.
     ///
     /// # Errors
-    /// As [`CollisionModel::collides`].
+    /// As [`CollisionModel::first_collision`].
     ///
     /// ```
     /// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5.urdf");

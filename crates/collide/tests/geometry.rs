@@ -4,7 +4,8 @@
 mod common;
 
 use collide::{
-    CollideError, CollisionModel, Geometry, MeshError, MeshMode, MeshPlace, PackageMap, TriangleMesh,
+    CollideError, CollisionModel, Geometry, MeshError, MeshMode, MeshPlace, PackageMap,
+    TriangleMesh,
 };
 use common::{ascii_stl, binary_stl, box_mesh, grooved_cylinder, temp_dir};
 use dq_core::{Quaternion, UnitDualQuaternion};
@@ -35,7 +36,7 @@ fn model(urdf: &str, dir: Option<&std::path::Path>, mode: MeshMode) -> Collision
 fn measure(m: &CollisionModel, x: f64) -> (f64, bool) {
     let mut s = m.scratch();
     let d = m.distance(&[x], &mut s).unwrap().min_distance;
-    let first = m.collides(&[x], &mut s).unwrap().is_some();
+    let first = m.first_collision(&[x], &mut s).unwrap().is_some();
     let all = m.colliding_pairs(&[x], &mut s).unwrap().len();
     let r = m.check(&[x], &mut s).unwrap();
     assert_eq!(r.min_distance, d, "check and distance disagree at {x}");
@@ -330,7 +331,7 @@ fn mesh_readers_agree_and_scale() {
     assert_eq!(corners(&from_obj), corners(&cube));
     // Volume of a box 0.5 × 1 × 2 = 1; scaled by (2, 1, −1): 2, and still outward.
     assert!((cube.signed_volume_6() / 6.0 - 1.0).abs() < 1e-14);
-    let scaled = cube.scaled([2.0, 1.0, -1.0]);
+    let scaled = cube.clone().scaled([2.0, 1.0, -1.0]);
     assert!((scaled.signed_volume_6() / 6.0 - 2.0).abs() < 1e-14);
     // Malformed inputs are errors that say where.
     let err = TriangleMesh::from_stl_bytes(b"solid x\nfacet\nouter loop\nvertex 0 0\nendloop\n")
@@ -364,7 +365,10 @@ fn mesh_readers_agree_and_scale() {
     assert!(matches!(
         TriangleMesh::from_stl_bytes(&nan_stl),
         Err(MeshError::NonFiniteVertex {
-            at: MeshPlace::Triangle { index: 1, byte: 134 },
+            at: MeshPlace::Triangle {
+                index: 1,
+                byte: 134
+            },
             ..
         })
     ));

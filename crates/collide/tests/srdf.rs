@@ -180,7 +180,7 @@ fn bad_inputs_never_panic() {
     let m = ur_model("ur5");
     let mut s = m.scratch();
     assert!(matches!(
-        m.collides(&[0.0; 7], &mut s),
+        m.first_collision(&[0.0; 7], &mut s),
         Err(CollideError::Chain(_))
     ));
     assert!(matches!(

@@ -130,7 +130,7 @@ fn queries_agree_with_each_other_and_are_deterministic() {
             let q: Vec<f64> = (0..6)
                 .map(|_| (rng.random::<f64>() - 0.5) * 2.0 * std::f64::consts::PI)
                 .collect();
-            let first = model.collides(&q, &mut s).unwrap();
+            let first = model.first_collision(&q, &mut s).unwrap();
             let all = model.colliding_pairs(&q, &mut s).unwrap().to_vec();
             let d = model.distance(&q, &mut s).unwrap();
             let r = model.check(&q, &mut s2).unwrap();
@@ -140,7 +140,7 @@ fn queries_agree_with_each_other_and_are_deterministic() {
             assert_eq!(r.min_distance.to_bits(), d.min_distance.to_bits());
             assert_eq!(d.min_distance == 0.0, first.is_some(), "{q:?}: {d:?}");
             // Same answer again (fresh scratch state does not matter).
-            assert_eq!(model.collides(&q, &mut s2).unwrap(), first);
+            assert_eq!(model.first_collision(&q, &mut s2).unwrap(), first);
         }
     }
 }
@@ -193,7 +193,7 @@ fn filtering_ik_branches_of_a_pose_near_the_base() {
         ] {
             let pose = UnitDualQuaternion::from_rotation_translation(rot, [x, y, z]);
             let sols: Vec<[f64; 6]> = solver.solve(&pose).iter().map(|s| s.joints).collect();
-            let verdicts = m.filter(&sols, &mut s).unwrap();
+            let verdicts = m.verdicts(&sols, &mut s).unwrap();
             let free: Vec<_> = sols
                 .iter()
                 .zip(&verdicts)
@@ -210,7 +210,7 @@ fn filtering_ik_branches_of_a_pose_near_the_base() {
                         !m.allowed_collisions().is_allowed(a, b),
                         "pose {k}: {a}/{b}"
                     );
-                    assert_eq!(m.collides(q, &mut s).unwrap(), Some(*p));
+                    assert_eq!(m.first_collision(q, &mut s).unwrap(), Some(*p));
                 }
             }
             for q in &free {
@@ -301,8 +301,8 @@ fn meshes_exact_inside_hull_inside_primitives() {
     assert_eq!(exact.tested_pairs(), prim.tested_pairs());
     let (mut se, mut sh, mut sp) = (exact.scratch(), hull.scratch(), prim.scratch());
     for q in [HOME, [0.0; 6]] {
-        assert!(exact.collides(&q, &mut se).unwrap().is_none());
-        assert!(hull.collides(&q, &mut sh).unwrap().is_none());
+        assert!(exact.first_collision(&q, &mut se).unwrap().is_none());
+        assert!(hull.first_collision(&q, &mut sh).unwrap().is_none());
     }
     let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
     let mut differ = 0;
@@ -320,9 +320,9 @@ fn meshes_exact_inside_hull_inside_primitives() {
         // Grooved mesh ⊂ its hull ⊂ the cylinder (polygon inscribed, f32 vertices).
         assert!(h <= e + 1e-9, "{q:?}: hull {h} > exact {e}");
         assert!(p <= h + 1e-6, "{q:?}: primitive {p} > hull {h}");
-        if exact.collides(&q, &mut se).unwrap().is_some() {
+        if exact.first_collision(&q, &mut se).unwrap().is_some() {
             assert!(
-                hull.collides(&q, &mut sh).unwrap().is_some(),
+                hull.first_collision(&q, &mut sh).unwrap().is_some(),
                 "hull missed {q:?}"
             );
         }
@@ -344,7 +344,7 @@ proptest! {
         let mut s = m.scratch();
         let d = m.distance(&q, &mut s).unwrap().min_distance;
         m.set_padding(pad).unwrap();
-        let padded = m.collides(&q, &mut s).unwrap().is_some();
+        let padded = m.first_collision(&q, &mut s).unwrap().is_some();
         prop_assert_eq!(padded, d < pad || d == 0.0, "d = {}, pad = {}", d, pad);
     }
 }

@@ -1,4 +1,4 @@
-//! Filtering lists of joint vectors (IK branches) and batches over many configurations.
+//! Verdicts on lists of joint vectors (IK branches) and batches over many configurations.
 
 use rayon::prelude::*;
 
@@ -31,10 +31,10 @@ impl Verdict {
 }
 
 impl CollisionModel {
-    /// The verdict on one configuration (as [`CollisionModel::collides`]).
+    /// The verdict on one configuration (as [`CollisionModel::first_collision`]).
     ///
     /// # Errors
-    /// As [`CollisionModel::collides`].
+    /// As [`CollisionModel::first_collision`].
     ///
     /// ```
     /// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5.urdf");
@@ -44,7 +44,7 @@ impl CollisionModel {
     /// ```
     pub fn verdict(&self, q: &[f64], scratch: &mut Scratch) -> Result<Verdict, CollideError> {
         Ok(self
-            .collides(q, scratch)?
+            .first_collision(q, scratch)?
             .map_or(Verdict::Free, Verdict::Collides))
     }
 
@@ -59,10 +59,10 @@ impl CollisionModel {
     /// # let chain = chain::Chain::from_urdf_file(path, Some("base"), Some("tool0")).unwrap();
     /// # let model = collide::CollisionModel::from_urdf_file(path, &chain, &collide::PackageMap::new(), collide::MeshMode::Exact).unwrap();
     /// let branches = [[0.0; 6], [0.0, -1.57, 3.1, 0.0, 0.0, 0.0]];
-    /// let v = model.filter(&branches, &mut model.scratch()).unwrap();
+    /// let v = model.verdicts(&branches, &mut model.scratch()).unwrap();
     /// assert!(v[0].is_free() && !v[1].is_free());
     /// ```
-    pub fn filter<Q: AsRef<[f64]>>(
+    pub fn verdicts<Q: AsRef<[f64]>>(
         &self,
         solutions: &[Q],
         scratch: &mut Scratch,
@@ -76,7 +76,7 @@ impl CollisionModel {
     /// The collision-free joint vectors of `solutions`, in order.
     ///
     /// # Errors
-    /// As [`CollisionModel::filter`].
+    /// As [`CollisionModel::verdicts`].
     ///
     /// ```
     /// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5.urdf");
