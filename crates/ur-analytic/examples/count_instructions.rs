@@ -1,15 +1,15 @@
 //! The workload of the instruction counts and of the same-run peer comparison
 //! (`benches/peers/ur_analytic_ik/run.sh`): UR5 poses from uniform random joints, solved by
-//! the path named on the command line.
+//! the workload named on the command line.
 //!
 //! ```text
-//! count_instructions PATH [--poses FILE] [--write-poses FILE] [--repeat N]
+//! count_instructions WORKLOAD [--poses FILE] [--write-poses FILE] [--repeat N]
 //! ```
 //!
-//! `PATH` is `none` (the poses only), `closed` (the bare closed form, all branches, as the
+//! `WORKLOAD` is `none` (the poses only), `closed` (the bare closed form, all branches, as the
 //! bench `ik/ur5_all_branches`), `checked` (`UrSolver::solve_into`, as
 //! `ik/ur5_all_branches_checked`) or `nearest`. Under `valgrind --tool=callgrind`, the
-//! difference of a path's count and `none`'s divided by the pose count is the path's
+//! difference of a workload's count and `none`'s divided by the pose count is the workload's
 //! instructions per pose. `--poses` reads poses (one per line: `x y z qw qx qy qz`, DH frames
 //! base → tool0) instead of drawing 20,000; `--write-poses` writes the drawn ones;
 //! `--repeat N` solves them N times and prints the mean time per pose.
@@ -34,22 +34,26 @@ fn usage(message: &str) -> ! {
     std::process::exit(2);
 }
 
-fn read_poses(path: &str) -> Vec<UnitDualQuaternion> {
-    let file = std::fs::File::open(path).unwrap_or_else(|e| usage(&format!("{path}: {e}")));
+fn read_poses(file_name: &str) -> Vec<UnitDualQuaternion> {
+    let file =
+        std::fs::File::open(file_name).unwrap_or_else(|e| usage(&format!("{file_name}: {e}")));
     std::io::BufReader::new(file)
         .lines()
         .enumerate()
         .map(|(n, line)| {
-            let line = line.unwrap_or_else(|e| usage(&format!("{path}: {e}")));
+            let line = line.unwrap_or_else(|e| usage(&format!("{file_name}: {e}")));
             let v: Vec<f64> = line
                 .split_whitespace()
                 .map(|w| {
                     w.parse()
-                        .unwrap_or_else(|_| usage(&format!("{path}:{}: not a number", n + 1)))
+                        .unwrap_or_else(|_| usage(&format!("{file_name}:{}: not a number", n + 1)))
                 })
                 .collect();
             if v.len() != 7 {
-                usage(&format!("{path}:{}: expected x y z qw qx qy qz", n + 1));
+                usage(&format!(
+                    "{file_name}:{}: expected x y z qw qx qy qz",
+                    n + 1
+                ));
             }
             let rotation = Quaternion::new(v[3], v[4], v[5], v[6]);
             UnitDualQuaternion::from_rotation_translation(rotation, [v[0], v[1], v[2]])
@@ -59,8 +63,8 @@ fn read_poses(path: &str) -> Vec<UnitDualQuaternion> {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first().cloned() else {
-        usage("no path named");
+    let Some(workload) = args.first().cloned() else {
+        usage("no workload named");
     };
     let option = |name: &str| {
         args.iter().position(|a| a == name).map(|i| {
@@ -110,7 +114,7 @@ fn main() {
     let start = Instant::now();
     for _ in 0..repeat {
         for pose in &poses {
-            match path.as_str() {
+            match workload.as_str() {
                 "none" => {}
                 "closed" => solve_dh_into(&UrGeometry::UR5, black_box(pose), 0.0, &mut out),
                 "checked" => solver.solve_into(black_box(pose), &mut out),
@@ -118,14 +122,14 @@ fn main() {
                     found +=
                         usize::from(solver.nearest(black_box(pose), &seed, &[1.0; 6]).is_some());
                 }
-                other => usage(&format!("unknown path {other}")),
+                other => usage(&format!("unknown workload {other}")),
             }
             found += black_box(&out).len();
         }
     }
     let per_pose = start.elapsed().as_secs_f64() * 1e9 / (repeat * poses.len()) as f64;
     println!(
-        "{path}: {found} solutions over {} poses, {per_pose:.1} ns per pose",
+        "{workload}: {found} solutions over {} poses, {per_pose:.1} ns per pose",
         repeat * poses.len()
     );
 }

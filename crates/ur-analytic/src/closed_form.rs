@@ -114,7 +114,7 @@ pub(crate) fn solve_dh_into_with_near_miss(
 }
 
 /// [`solve_dh_into_with_near_miss`], with the residual bound of every answer of the regular
-/// path filled in (see [`crate::regular`]); answers of the branch-by-branch path keep a `NaN`
+/// solve filled in (see [`crate::regular`]); answers of the branch-by-branch solve keep a `NaN`
 /// residual for the caller to compute.
 #[inline]
 pub(crate) fn solve_dh_checked_into(
@@ -128,7 +128,7 @@ pub(crate) fn solve_dh_checked_into(
     solve_into_empty::<true>(geometry, pose, theta6_if_singular, near_miss, out);
 }
 
-/// [`solve_dh_with_near_miss`] into the empty `out`; with `CHECK`, the regular path also
+/// [`solve_dh_with_near_miss`] into the empty `out`; with `CHECK`, the regular solve also
 /// bounds every answer's residual.
 fn solve_into_empty<const CHECK: bool>(
     geometry: &UrGeometry,
@@ -140,7 +140,7 @@ fn solve_into_empty<const CHECK: bool>(
     match PoseTerms::new(geometry, pose, theta6_if_singular, near_miss) {
         None => out.set_unreachable(Unreachable::NonFinitePose),
         Some(terms) => {
-            // By value: the fast path keeps the terms in registers; only the rare fallback
+            // By value: the regular solve keeps the terms in registers; only the rare fallback
             // needs them in memory.
             if !crate::regular::solve_regular::<CHECK>(terms, out) {
                 terms.solve_by_branches(out);
@@ -438,11 +438,11 @@ mod tests {
     use rand::{RngExt, SeedableRng};
     use rand_pcg::Pcg64;
 
-    /// The regular path and the branch-by-branch path are two codings of the same
+    /// The regular solve and the branch-by-branch solve are two codings of the same
     /// equations: on random joints of all nine models they must give the same solutions
     /// (branches, order, joints to rounding), and the regular one must serve nearly all poses.
     #[test]
-    fn regular_path_agrees_with_the_branch_by_branch_path() {
+    fn regular_solve_agrees_with_the_branch_by_branch_solve() {
         let mut rng = Pcg64::seed_from_u64(7);
         let mut unit = || rng.random::<f64>();
         for (name, geometry) in UrGeometry::MODELS {
@@ -489,7 +489,7 @@ mod tests {
     }
 
     #[test]
-    fn special_poses_leave_the_regular_path() {
+    fn special_poses_leave_the_regular_solve() {
         let solver = UrSolver::new(UrGeometry::UR5).unwrap();
         // Wrist singular (θ5 = 0), elbow stretched (θ3 = 0), both exactly.
         for q in [

@@ -47,4 +47,4 @@ pub use recognise::RecognitionTolerance;
 pub use solution::{
     Branch, IkSolution, IkSolutions, MAX_SOLUTIONS, Sign, Singularity, Unreachable,
 };
-pub use solver::{SolvePath, UrSolver};
+pub use solver::{SolveMode, UrSolver};

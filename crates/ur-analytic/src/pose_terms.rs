@@ -1,6 +1,6 @@
 //! What every branch of one pose shares: the rotation's columns, the wrist centre and the
 //! rounding slack of the reach conditions (read by the regular and the branch-by-branch
-//! paths alike).
+//! solves alike).
 
 use dq_core::{Quaternion, UnitDualQuaternion};
 

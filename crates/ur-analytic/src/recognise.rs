@@ -152,7 +152,7 @@ impl UrSolver {
     ///
     /// ```
     /// use chain::{Chain, DhConvention, DhJoint};
-    /// use ur_analytic::{SolvePath, UrGeometry, UrSolver};
+    /// use ur_analytic::{SolveMode, UrGeometry, UrSolver};
     /// let h = std::f64::consts::FRAC_PI_2;
     /// let g = UrGeometry::UR5;
     /// let rows = [
@@ -165,7 +165,7 @@ impl UrSolver {
     /// ];
     /// let chain = Chain::from_dh(DhConvention::Standard, &rows).unwrap();
     /// let solver = UrSolver::from_chain(&chain).unwrap();
-    /// assert_eq!(solver.path(), SolvePath::Exact);
+    /// assert_eq!(solver.mode(), SolveMode::Exact);
     /// let found = solver.geometry();
     /// assert!((found.a2 - g.a2).abs() < 1e-12 && (found.d6 - g.d6).abs() < 1e-12);
     /// ```
@@ -225,9 +225,9 @@ impl UrSolver {
 
         let check = Checker { tolerance };
         let [l1, l2, l3, l4, l5, l6] = lines;
-        let pair = |a: usize, b: usize| format!("joints {} and {}", names[a], names[b]);
+        let between = |a: usize, b: usize| format!("joints {} and {}", names[a], names[b]);
         check.angle(
-            &format!("{} perpendicular", pair(0, 1)),
+            &format!("{} perpendicular", between(0, 1)),
             dot(l1.dir, l2.dir).abs().asin(),
         )?;
         // The planar joints 2–4 must be parallel; an anti-parallel axis turns the other way.
@@ -235,29 +235,29 @@ impl UrSolver {
         let mut sign = [1.0; 6];
         for (k, line) in [(2usize, l3), (3, l4)] {
             check.angle(
-                &format!("{} parallel", pair(1, k)),
+                &format!("{} parallel", between(1, k)),
                 norm(cross(z1, line.dir)).asin(),
             )?;
             sign[k] = dot(z1, line.dir).signum();
         }
         check.angle(
-            &format!("{} perpendicular", pair(3, 4)),
+            &format!("{} perpendicular", between(3, 4)),
             dot(z1, l5.dir).abs().asin(),
         )?;
         check.angle(
-            &format!("{} perpendicular", pair(4, 5)),
+            &format!("{} perpendicular", between(4, 5)),
             dot(l5.dir, l6.dir).abs().asin(),
         )?;
         let (_, o1, gap12) = l1.closest(&l2);
-        check.distance(&format!("{} intersecting", pair(0, 1)), gap12)?;
+        check.distance(&format!("{} intersecting", between(0, 1)), gap12)?;
         let l4_ideal = Line {
             point: l4.point,
             dir: z1,
         };
         let (_, o4, gap45) = l4_ideal.closest(&l5);
-        check.distance(&format!("{} intersecting", pair(3, 4)), gap45)?;
+        check.distance(&format!("{} intersecting", between(3, 4)), gap45)?;
         let (_, o5, gap56) = l5.closest(&l6);
-        check.distance(&format!("{} intersecting", pair(4, 5)), gap56)?;
+        check.distance(&format!("{} intersecting", between(4, 5)), gap56)?;
 
         // DH frames of the nearest ideal geometry (UR convention: a2, a3 < 0).
         let z0 = l1.dir;
@@ -272,7 +272,7 @@ impl UrSolver {
             return Err(UrError::NotUrShaped {
                 condition: format!(
                     "{} apart (the upper arm or forearm has zero length)",
-                    pair(1, 2)
+                    between(1, 2)
                 ),
                 size: a2.abs().min(a3.abs()),
                 tolerance: 0.0,

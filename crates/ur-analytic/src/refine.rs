@@ -1,5 +1,5 @@
 //! Damped Newton steps on a chain: the refinement of closed-form answers for arms that are
-//! UR-like but not exact, and the polish of the rare exact-path answer that sits on a
+//! UR-like but not exact, and the polish of the rare exact-mode answer that sits on a
 //! reach boundary within the closed form's slack.
 
 use chain::Chain;

@@ -13,7 +13,7 @@
 //! angle is turned back into a sine and cosine: θ6 comes from the half-angle terms as a
 //! difference of two angles, whose sine and cosine are products of theirs. Values stay in
 //! lanes to the end (staging them in arrays of scalars would cost a store-forwarding stall
-//! at every reload as a pair).
+//! at every reload as two lanes).
 
 use core::f64::consts::PI;
 
@@ -32,25 +32,25 @@ fn splat(v: f64) -> f64x2 {
     f64x2::splat(v)
 }
 
-/// The number of (sine, cosine) pairs turned into angles per pose: θ1, θ5/2, θ6 and θ234
-/// per shoulder lane, then per wrist the three of [`elbow_pairs`].
-const ANGLE_PAIRS: usize = 10;
+/// The number of (sine, cosine) arguments turned into angles per pose: θ1, θ5/2, θ6 and θ234
+/// per shoulder lane, then per wrist the three of [`elbow_arguments`].
+const ATAN2_ARGUMENTS: usize = 10;
 
-/// Where the pairs of wrist `wrist` (0 or 1) start: |θ3|, then θ2 of elbow +, then θ2 of
+/// Where the arguments of wrist `wrist` (0 or 1) start: |θ3|, then θ2 of elbow +, then θ2 of
 /// elbow −.
-const fn elbow_pairs(wrist: usize) -> usize {
+const fn elbow_arguments(wrist: usize) -> usize {
     4 + 3 * wrist
 }
 
-/// `atan2(y, x)` lane by lane for all the pairs of one pose, which are finite and not both
+/// `atan2(y, x)` lane by lane for all the arguments of one pose, which are finite and not both
 /// zero by construction, written over `y`; returns the sum of all angles, which is finite
-/// exactly when every angle is (a degenerate pair gives NaN).
+/// exactly when every angle is (a degenerate argument gives NaN).
 ///
 /// Out of line and looped on purpose: the solve is long straight-line code, and ten inlined
 /// copies of the arctangent would make it bound by instruction fetch on cores whose
 /// decoded-instruction cache they overflow.
 #[inline(never)]
-fn atan2_pairs_over_y(y: &mut [f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> f64x2 {
+fn atan2_over_y(y: &mut [f64x2; ATAN2_ARGUMENTS], x: &[f64x2; ATAN2_ARGUMENTS]) -> f64x2 {
     let mut check = splat(0.0);
     for (y, x) in y.iter_mut().zip(x) {
         *y = f64x2::new(atan2_lanes_regular(y.to_array(), x.to_array()));
@@ -185,15 +185,15 @@ pub(crate) fn solve_regular<const CHECK: bool>(terms: PoseTerms, out: &mut IkSol
         let ka = splat(a2) + splat(a3) * cos3;
         let kb = splat(a3) * sin3_abs;
         // Elbow +: sin θ3 = +|sin θ3|; elbow −: the products with it change sign.
-        let at = elbow_pairs(wrist);
+        let at = elbow_arguments(wrist);
         (y[at], x[at]) = (sin3_abs, cos3);
         (y[at + 1], x[at + 1]) = (py * ka - px * kb, px * ka + py * kb);
         (y[at + 2], x[at + 2]) = (py * ka + px * kb, px * ka - py * kb);
     }
 
-    // The (sine, cosine) pairs before they become angles, for the forward check.
-    let pairs = y;
-    let check = atan2_pairs_over_y(&mut y, &x);
+    // The sines (y arguments) before they become angles, for the forward check.
+    let sines = y;
+    let check = atan2_over_y(&mut y, &x);
     let angles = y;
     if !(check * splat(0.0)).simd_eq(splat(0.0)).all() {
         return false;
@@ -209,7 +209,7 @@ pub(crate) fn solve_regular<const CHECK: bool>(terms: PoseTerms, out: &mut IkSol
     // Per wrist and elbow (index 2·wrist + elbow): θ2, θ3, θ4 for both shoulder lanes.
     let joints: [[[f64; 2]; 3]; 4] = core::array::from_fn(|index| {
         let (wrist, elbow) = (index / 2, index % 2);
-        let at = elbow_pairs(wrist);
+        let at = elbow_arguments(wrist);
         let theta3 = if elbow == 0 { angles[at] } else { -angles[at] };
         let theta2 = angles[at + 1 + elbow];
         let theta234 = angles[3] + splat(if wrist == 0 { 0.0 } else { PI });
@@ -230,7 +230,7 @@ pub(crate) fn solve_regular<const CHECK: bool>(terms: PoseTerms, out: &mut IkSol
             sin234,
             cos234,
         }
-        .bounds(&pairs, &x)
+        .bounds(&sines, &x)
     } else {
         [[splat(f64::NAN); 2]; 2]
     };
@@ -271,15 +271,15 @@ pub(crate) fn solve_regular<const CHECK: bool>(terms: PoseTerms, out: &mut IkSol
     true
 }
 
-/// How far (radians) a returned angle may lie from the angle of the (sine, cosine) pair it
+/// How far (radians) a returned angle may lie from the angle of the (sine, cosine) arguments it
 /// was computed from: the arctangent is within about two units in the last place of π, and
 /// θ4 adds the rounding of a difference of three angles and its wrap. Eight units of π
 /// cover every joint with room to spare.
 const ANGLE_ERROR: f64 = 8.0 * (2.0 * f64::EPSILON);
 
-/// The forward check of the regular path: the pose error of each answer, computed from the
-/// sine and cosine pairs its angles were taken from (forward kinematics of the DH model in
-/// closed form), plus what the turning of those pairs into angles can add
+/// The forward check of the regular solve: the pose error of each answer, computed from the
+/// sine and cosine arguments its angles were taken from (forward kinematics of the DH model in
+/// closed form), plus what the turning of those arguments into angles can add
 /// ([`ANGLE_ERROR`] per joint, times the joint's reach to the tip as lever for the
 /// translation). So the
 /// residual is a computed bound of the returned joints' error, without six sines and
@@ -303,26 +303,30 @@ struct ResidualCheck {
 
 /// `(y, x) / |(y, x)|`, lane by lane.
 #[inline(always)]
-fn unit_pair(y: f64x2, x: f64x2) -> (f64x2, f64x2) {
+fn normalised(y: f64x2, x: f64x2) -> (f64x2, f64x2) {
     let inv = splat(1.0) / (x * x + y * y).sqrt();
     (y * inv, x * inv)
 }
 
-/// The (sine, cosine) of half the angle of the unit pair `(s, c)`, by the better-conditioned
+/// The (sine, cosine) of half the angle of the unit vector `(s, c)`, by the better-conditioned
 /// of the two half-angle identities (the result may be the half angle plus π, which turns
 /// a rotation's quaternion into its negative: the same rotation).
 #[inline(always)]
 fn half_angle(s: f64x2, c: f64x2) -> (f64x2, f64x2) {
     let one = splat(1.0);
     let right = c.simd_ge(splat(0.0));
-    unit_pair(right.select(s, one - c), right.select(one + c, s))
+    normalised(right.select(s, one - c), right.select(one + c, s))
 }
 
 impl ResidualCheck {
     /// The residual bound per wrist and elbow (index as in the solve), lanes per shoulder.
-    /// `y` and `x` are the solve's pairs before they became angles.
+    /// `y` and `x` are the solve's atan2 arguments before they became angles.
     #[inline(always)]
-    fn bounds(&self, y: &[f64x2; ANGLE_PAIRS], x: &[f64x2; ANGLE_PAIRS]) -> [[f64x2; 2]; 2] {
+    fn bounds(
+        &self,
+        y: &[f64x2; ATAN2_ARGUMENTS],
+        x: &[f64x2; ATAN2_ARGUMENTS],
+    ) -> [[f64x2; 2]; 2] {
         let [d1, a2, a3, d4, d5, d6] = self.geometry.to_array();
         // Rotation: e/|e| against Rz(θ234)·Ry(−θ5)·Rz(θ6) from the half angles of θ234, θ6
         // and θ5. The wrist + branch turns θ234 and θ6 by π and negates θ5, which gives the
@@ -330,9 +334,9 @@ impl ResidualCheck {
         let [ew, ex, ey, ez] = self.e;
         let inv_e = splat(1.0) / (ew * ew + ex * ex + ey * ey + ez * ez).sqrt();
         let (ew, ex, ey, ez) = (ew * inv_e, ex * inv_e, ey * inv_e, ez * inv_e);
-        let (sb, cb) = unit_pair(self.sin_half, self.cos_half);
-        let (s234, c234) = unit_pair(self.sin234, self.cos234);
-        let (s6, c6) = unit_pair(self.sin6, self.cos6);
+        let (sb, cb) = normalised(self.sin_half, self.cos_half);
+        let (s234, c234) = normalised(self.sin234, self.cos234);
+        let (s6, c6) = normalised(self.sin6, self.cos6);
         let (sa, ca) = half_angle(s234, c234);
         let (sh6, ch6) = half_angle(s6, c6);
         let (cos_sigma, sin_sigma) = (ca * ch6 - sa * sh6, sa * ch6 + ca * sh6);
@@ -354,7 +358,7 @@ impl ResidualCheck {
 
         // Wrist centre: FK's d1·ẑ + x1·(a2 c2 + a3 c23 + d5 s234) + ẑ·(a2 s2 + a3 s23 − d5 c234)
         // + z1·d4 against the pose's, in the coordinates of frame 1 (x1, ẑ, z1).
-        let (s1, c1) = unit_pair(self.s1, self.c1);
+        let (s1, c1) = normalised(self.s1, self.c1);
         let (x5, y5) = (splat(self.p05[0]), splat(self.p05[1]));
         let target_u = c1 * x5 + s1 * y5;
         let target_v = splat(self.p05[2] - d1);
@@ -367,14 +371,14 @@ impl ResidualCheck {
         let to_tip1 = to_tip2 + d4.abs();
         let lever = splat(ANGLE_ERROR * (to_tip1 + to_tip2 + to_tip3 + to_tip4 + to_tip5));
         core::array::from_fn(|wrist| {
-            let at = elbow_pairs(wrist);
+            let at = elbow_arguments(wrist);
             // θ234 + π on the wrist + branch.
             let turn = splat(if wrist == 0 { 1.0 } else { -1.0 });
             let (s234, c234) = (turn * s234, turn * c234);
             let (sin3_abs, c3) = (y[at], x[at]);
             core::array::from_fn(|elbow| {
                 let s3 = if elbow == 0 { sin3_abs } else { -sin3_abs };
-                let (s2, c2) = unit_pair(y[at + 1 + elbow], x[at + 1 + elbow]);
+                let (s2, c2) = normalised(y[at + 1 + elbow], x[at + 1 + elbow]);
                 let (c23, s23) = (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3);
                 let u = splat(a2) * c2 + splat(a3) * c23 + splat(d5) * s234;
                 let v = splat(a2) * s2 + splat(a3) * s23 - splat(d5) * c234;
@@ -389,19 +393,23 @@ impl ResidualCheck {
 
 #[cfg(test)]
 mod tests {
-    use super::{ANGLE_PAIRS, ResidualCheck, elbow_pairs, splat};
+    use super::{ATAN2_ARGUMENTS, ResidualCheck, elbow_arguments, splat};
     use crate::UrGeometry;
     use wide::f64x2;
 
     /// The check's inputs for the wrist − / elbow + branch at joints `q` (θ5 < 0, θ3 > 0),
     /// written from the joints by the DH model's forward kinematics, with θ2 turned by `turn2`
-    /// and θ6 by `turn6` in the pairs (as a wrong answer would have them).
+    /// and θ6 by `turn6` in the arguments (as a wrong answer would have them).
     fn inputs(
         g: UrGeometry,
         q: [f64; 6],
         turn2: f64,
         turn6: f64,
-    ) -> (ResidualCheck, [f64x2; ANGLE_PAIRS], [f64x2; ANGLE_PAIRS]) {
+    ) -> (
+        ResidualCheck,
+        [f64x2; ATAN2_ARGUMENTS],
+        [f64x2; ATAN2_ARGUMENTS],
+    ) {
         let [t1, t2, t3, t4, t5, t6] = q;
         let (s1, c1) = t1.sin_cos();
         let (s2, c2) = t2.sin_cos();
@@ -419,9 +427,9 @@ mod tests {
             half_beta.sin() * delta.cos(),
             half_beta.cos() * sigma.sin(),
         ];
-        let mut y = [splat(1.0); ANGLE_PAIRS];
-        let mut x = [splat(1.0); ANGLE_PAIRS];
-        let at = elbow_pairs(0);
+        let mut y = [splat(1.0); ATAN2_ARGUMENTS];
+        let mut x = [splat(1.0); ATAN2_ARGUMENTS];
+        let at = elbow_arguments(0);
         (y[at], x[at]) = (splat(t3.sin().abs()), splat(t3.cos()));
         let (s2w, c2w) = (t2 + turn2).sin_cos();
         (y[at + 1], x[at + 1]) = (splat(s2w), splat(c2w));
@@ -441,8 +449,8 @@ mod tests {
         (check, y, x)
     }
 
-    /// The check is forward kinematics, not a formality: pairs that reproduce the pose give a
-    /// bound at the size of its allowance, and a pair turned by 1e-7 rad (θ2, or θ6) raises it
+    /// The check is forward kinematics, not a formality: arguments that reproduce the pose give a
+    /// bound at the size of its allowance, and an argument turned by 1e-7 rad (θ2, or θ6) raises it
     /// to that size times the joint's lever.
     #[test]
     fn the_residual_check_sees_a_wrong_angle() {
@@ -453,7 +461,7 @@ mod tests {
                 check.bounds(&y, &x)[0][0].to_array()[0]
             };
             let exact = bound(0.0, 0.0);
-            assert!(exact < 5e-14, "{name}: {exact:e} for the exact pairs");
+            assert!(exact < 5e-14, "{name}: {exact:e} for the exact arguments");
             let off2 = bound(1e-7, 0.0);
             assert!(
                 off2 > 1e-7 * g.a3.abs(),

@@ -11,7 +11,7 @@ use crate::refine::newton;
 use crate::residual::residual;
 use crate::{IkSolution, IkSolutions, Unreachable, UrError, UrGeometry, wrap_angle};
 
-/// Exact-path answers whose residual exceeds this get a Newton polish on the ideal chain.
+/// Exact-mode answers whose residual exceeds this get a Newton polish on the ideal chain.
 /// Only answers that sit on a reach boundary within the closed form's slack (stacked
 /// singularities) ever do: elsewhere the closed form is exact to rounding, far below this.
 const POLISH_ABOVE: f64 = 1e-13;
@@ -21,11 +21,11 @@ const POLISH_ABOVE: f64 = 1e-13;
 /// refined answers, so that nothing that misses the pose is presented as a solution.
 const ACCEPT_RESIDUAL: f64 = 1e-10;
 
-/// Near-miss window of the exact path: boundary answers within rounding-level reach misses
+/// Near-miss window of the exact mode: boundary answers within rounding-level reach misses
 /// (see `closed_form`), polished afterwards.
 const NEAR_MISS_EXACT: f64 = crate::closed_form::NEAR_MISS;
 
-/// Near-miss window of the refined path, relative to the arm's size: the ideal geometry's
+/// Near-miss window of the refined mode, relative to the arm's size: the ideal geometry's
 /// reach boundaries sit up to a calibration's size (≤ 1 cm, the recognition tolerance) from
 /// the true chain's, so branches that the ideal arm just misses are refined too.
 const CALIBRATED_NEAR_MISS: f64 = 1e-2;
@@ -53,11 +53,11 @@ const CORRECTED_ENOUGH: f64 = 1e-9;
 /// Which computation produced a solver's answers.
 ///
 /// ```
-/// use ur_analytic::{SolvePath, UrGeometry, UrSolver};
-/// assert_eq!(UrSolver::new(UrGeometry::UR3).unwrap().path(), SolvePath::Exact);
+/// use ur_analytic::{SolveMode, UrGeometry, UrSolver};
+/// assert_eq!(UrSolver::new(UrGeometry::UR3).unwrap().mode(), SolveMode::Exact);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum SolvePath {
+pub enum SolveMode {
     /// The arm is exactly UR-shaped: the closed form is the answer.
     Exact,
     /// The arm is UR-like but not exact (rounded constants, calibration): the closed form of
@@ -203,15 +203,15 @@ impl UrSolver {
     /// Whether answers come from the closed form alone or are refined on the true chain.
     ///
     /// ```
-    /// use ur_analytic::{SolvePath, UrGeometry, UrSolver};
-    /// assert_eq!(UrSolver::new(UrGeometry::UR5).unwrap().path(), SolvePath::Exact);
+    /// use ur_analytic::{SolveMode, UrGeometry, UrSolver};
+    /// assert_eq!(UrSolver::new(UrGeometry::UR5).unwrap().mode(), SolveMode::Exact);
     /// ```
     #[must_use]
-    pub fn path(&self) -> SolvePath {
+    pub fn mode(&self) -> SolveMode {
         if self.refine_on.is_some() {
-            SolvePath::Refined
+            SolveMode::Refined
         } else {
-            SolvePath::Exact
+            SolveMode::Exact
         }
     }
 
@@ -313,7 +313,7 @@ impl UrSolver {
         match &self.refine_on {
             None => {
                 for s in sols.as_mut_slice() {
-                    // The regular path bounds its answers' residuals itself; the others are
+                    // The regular solve bounds its answers' residuals itself; the others are
                     // checked on the ideal chain.
                     if s.residual.is_nan() {
                         s.residual = residual(&fk6(&self.ideal, &s.joints), &pose_dh);
@@ -339,7 +339,7 @@ impl UrSolver {
         // One pass: drop what misses the pose, bring the rest into the limits, keep what
         // fits; remember enough to say why when nothing is kept.
         let limits = self.limits;
-        // The exact path's answers are wrapped into (−π, π] by now: limits that hold that
+        // The exact mode's answers are wrapped into (−π, π] by now: limits that hold that
         // whole turn (UR's ±2π do) hold every one of them as it is.
         let principal_inside = self.refine_on.is_none()
             && limits

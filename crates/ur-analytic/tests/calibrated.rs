@@ -8,8 +8,8 @@ mod common;
 use std::f64::consts::PI;
 
 use chain::Chain;
-use common::{Rng, closest, generic_joints_with_margin, min_pairwise_gap};
-use ur_analytic::{SolvePath, UrError, UrGeometry, UrSolver};
+use common::{Rng, closest, generic_joints_with_margin, min_solution_gap};
+use ur_analytic::{SolveMode, UrError, UrGeometry, UrSolver};
 
 /// How far from every singularity (in |sin θ3|, |sin θ5|, h/reach) the branch-completeness
 /// test draws its joints: a millimetre of calibration moves a near-stretched elbow's
@@ -133,7 +133,7 @@ fn round_trip(chain: &Chain, solver: &UrSolver, samples: usize, seed: u64) -> (u
                 .collect::<Vec<_>>()
         );
         assert!(
-            min_pairwise_gap(&sols) > 1e-6,
+            min_solution_gap(&sols) > 1e-6,
             "duplicate branches at {q:?}"
         );
         found += sols.len();
@@ -143,14 +143,14 @@ fn round_trip(chain: &Chain, solver: &UrSolver, samples: usize, seed: u64) -> (u
 }
 
 #[test]
-fn official_style_ur5_is_solved_by_the_refined_path() {
+fn official_style_ur5_is_solved_in_the_refined_mode() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../chain/tests/data/ur5_official_style.urdf"
     );
     let chain = Chain::from_urdf_file(path, None, None).unwrap();
     let solver = UrSolver::from_chain(&chain).unwrap();
-    assert_eq!(solver.path(), SolvePath::Refined);
+    assert_eq!(solver.mode(), SolveMode::Refined);
     let g = solver.geometry().to_array();
     for (a, b) in g.iter().zip(UrGeometry::UR5.to_array()) {
         assert!((a - b).abs() < 1e-9, "nearest ideal geometry {g:?}");
@@ -166,7 +166,7 @@ fn calibrated_ur5e_finds_every_branch_to_1e_12() {
         let xml = ur_urdf(&UrGeometry::UR5E, &offsets(&mut rng, 1.0, 1.0));
         let chain = Chain::from_urdf_str(&xml, None, None).unwrap();
         let solver = UrSolver::from_chain(&chain).unwrap();
-        assert_eq!(solver.path(), SolvePath::Refined);
+        assert_eq!(solver.mode(), SolveMode::Refined);
         let (found, expected) = round_trip(&chain, &solver, 2000, 100 + arm);
         // A millimetre moves the reach boundaries, so a pose near one can have a branch more
         // or less than the ideal arm; away from them the counts agree.
@@ -206,11 +206,11 @@ fn calibrated_answers_always_reproduce_the_pose() {
 }
 
 #[test]
-fn exact_urdf_takes_the_exact_path() {
+fn exact_urdf_takes_the_exact_mode() {
     let xml = ur_urdf(&UrGeometry::UR10, &[([0.0; 3], [0.0; 3]); 6]);
     let chain = Chain::from_urdf_str(&xml, None, None).unwrap();
     let solver = UrSolver::from_chain(&chain).unwrap();
-    assert_eq!(solver.path(), SolvePath::Exact);
+    assert_eq!(solver.mode(), SolveMode::Exact);
     round_trip(&chain, &solver, 2000, 23);
 }
 

@@ -3,21 +3,21 @@
 
 mod common;
 
-use common::{Rng, closest, min_pairwise_gap, recovery_bound};
+use common::{Rng, closest, min_solution_gap, recovery_bound};
 use proptest::prelude::*;
 use ur_analytic::{UrGeometry, UrSolver, wrap_angle};
 
 /// Joint vectors per model; every one is a full solve of up to eight branches.
 const SAMPLES: usize = 100_000;
 
-/// Pose error of the exact path's answers, measured by the chain's own forward kinematics
-/// (an independent code path). Each solution is built from about 40 rounded operations on
+/// Pose error of the exact mode's answers, measured by the chain's own forward kinematics
+/// (an independent computation). Each solution is built from about 40 rounded operations on
 /// lengths below 1 m, so its FK error is a few ulp of the reach: 1e-14 leaves an order of
 /// magnitude of headroom and is 10 000× tighter than the 1e-10.
 const RESIDUAL: f64 = 1e-14;
 
 /// The reported residual is a bound: the computed forward check plus what turning the
-/// closed form's sine/cosine pairs into angles can add (a few ulp of π per joint, times the
+/// closed form's sine/cosine arguments into angles can add (a few ulp of π per joint, times the
 /// joint's lever of at most ~4.5 m summed over the six joints on the largest model). It
 /// must cover the measured error and stay far below the polish threshold (1e-13).
 const REPORTED_BOUND: f64 = 5e-14;
@@ -62,7 +62,7 @@ fn every_model_round_trips_on_random_joints() {
             );
             worst_gap = worst_gap.max(gap);
             assert!(
-                min_pairwise_gap(&sols) > 1e-6,
+                min_solution_gap(&sols) > 1e-6,
                 "{name}: duplicate solutions at {q:?}"
             );
         }

@@ -6,7 +6,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use common::{
     Rng, closest, conditioned_bound, generic_joints, generic_joints_with_elbow, joint_gap,
-    min_pairwise_gap, recovery_bound,
+    min_solution_gap, recovery_bound,
 };
 use dq_core::{Quaternion, UnitDualQuaternion};
 use ur_analytic::{IkSolutions, Unreachable, UrGeometry, UrSolver, solve_dh, solve_dh_into};
@@ -58,7 +58,7 @@ fn design_md_ur5_pose_has_eight_solutions_including_the_two_listed() {
         closest(&sols, &other).unwrap().1 < 1e-8,
         "the second listed solution"
     );
-    assert!(min_pairwise_gap(&sols) > 1e-3);
+    assert!(min_solution_gap(&sols) > 1e-3);
 }
 
 #[test]
@@ -123,7 +123,7 @@ fn wrist_singularity_exact() {
                 let bound = conditioned_bound(&g, &q);
                 assert!(gap < bound, "{name}: seeded solve misses {q:?} by {gap:e}");
                 assert!(
-                    min_pairwise_gap(&seeded) > 1e-6,
+                    min_solution_gap(&seeded) > 1e-6,
                     "{name}: duplicates at {q:?}"
                 );
             }
@@ -174,7 +174,7 @@ fn elbow_stretched_and_folded() {
                     "{name}: elbow singularity not flagged at {q:?}"
                 );
                 assert!(
-                    min_pairwise_gap(&sols) > 1e-6,
+                    min_solution_gap(&sols) > 1e-6,
                     "{name}: near-duplicates at {q:?}"
                 );
             }
@@ -215,7 +215,7 @@ fn shoulder_singularity_exact_and_near() {
                 gap < conditioned_bound(&g, &q),
                 "{name}: {q:?} not recovered"
             );
-            assert!(min_pairwise_gap(&sols) > 1e-6);
+            assert!(min_solution_gap(&sols) > 1e-6);
             // 1e-9 and 1e-6 m off the cylinder: reproduced, and recovered to the
             // conditioning (θ1's error grows as ε·r/h near the cylinder).
             for off in [1e-9, 1e-6] {
@@ -253,7 +253,7 @@ fn multiples_of_half_pi() {
                 "{name}: {q:?} not among the solutions (gap {gap:e})"
             );
             assert!(
-                min_pairwise_gap(&sols) > 1e-6,
+                min_solution_gap(&sols) > 1e-6,
                 "{name}: duplicates at {q:?}"
             );
         }

@@ -44,8 +44,8 @@ pub fn closest<'a>(sols: &'a IkSolutions, q: &[f64; 6]) -> Option<(&'a IkSolutio
         .min_by(|a, b| a.1.total_cmp(&b.1))
 }
 
-/// The smallest pairwise gap between the solutions (∞ for fewer than two).
-pub fn min_pairwise_gap(sols: &IkSolutions) -> f64 {
+/// The smallest gap between two of the solutions (∞ for fewer than two).
+pub fn min_solution_gap(sols: &IkSolutions) -> f64 {
     let s = sols.as_slice();
     let mut best = f64::INFINITY;
     for i in 0..s.len() {
