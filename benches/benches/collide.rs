@@ -23,7 +23,7 @@ fn free_configs(models: &[&CollisionModel]) -> Vec<[f64; 6]> {
         let free = models
             .iter()
             .zip(scratches.iter_mut())
-            .all(|(m, s)| m.collides(&q, s).unwrap().is_none());
+            .all(|(m, s)| m.first_collision(&q, s).unwrap().is_none());
         if free {
             out.push(q);
         }
@@ -49,7 +49,7 @@ fn bench_collide(c: &mut Criterion) {
             b.iter(|| {
                 i = (i + 1) % CONFIGS;
                 model
-                    .collides(black_box(&configs[i]), &mut scratch)
+                    .first_collision(black_box(&configs[i]), &mut scratch)
                     .unwrap()
             })
         });

@@ -127,7 +127,9 @@ fn hot_paths_do_not_allocate() {
             "collides",
             allocations_in(|| {
                 qs.iter().for_each(|q| {
-                    sink += f64::from(u8::from(model.collides(q, &mut scratch).unwrap().is_some()))
+                    sink += f64::from(u8::from(
+                        model.first_collision(q, &mut scratch).unwrap().is_some(),
+                    ))
                 })
             }),
         ),

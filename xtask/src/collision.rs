@@ -58,7 +58,7 @@ fn model(
         let pose = arm.fk(&q)?;
         let sols = solver.solve(&pose);
         let branches: Vec<[f64; 6]> = sols.iter().map(|s| s.joints).collect();
-        let verdicts = collision.filter(&branches, &mut scratch)?;
+        let verdicts = collision.verdicts(&branches, &mut scratch)?;
         let free = verdicts.iter().filter(|v| v.is_free()).count();
         stats.branches += verdicts.len();
         stats.free_branches += free;
@@ -116,7 +116,7 @@ impl Ur5SelfBench {
                 break;
             }
             let q = dqk_benches::joint_vector(&mut rng);
-            if model.collides(&q, &mut scratch)?.is_none() {
+            if model.first_collision(&q, &mut scratch)?.is_none() {
                 configs.push(q);
             }
         }

@@ -343,7 +343,7 @@ pub fn run_once(
         meter.measure(bench.configs.len(), |i| {
             bench
                 .model
-                .collides(black_box(&bench.configs[i]), &mut scratch)
+                .first_collision(black_box(&bench.configs[i]), &mut scratch)
                 .map(|p| p.is_some())
         }),
     );

@@ -198,7 +198,7 @@ fn collision_free_ik_splits_the_solutions_into_free_and_rejected_with_the_pair()
             assert!(all.iter().any(|a| max_diff(a, q) == 0.0));
             assert!(
                 model
-                    .collides(q, &mut scratch)
+                    .first_collision(q, &mut scratch)
                     .unwrap_or_else(|e| panic!("{e}"))
                     .is_none()
             );
@@ -280,7 +280,7 @@ fn collision_free_nearest_is_the_nearest_free_solution() {
         if let Some(best) = answer.first() {
             assert!(
                 model
-                    .collides(best, &mut scratch)
+                    .first_collision(best, &mut scratch)
                     .unwrap_or_else(|e| panic!("{e}"))
                     .is_none()
             );

@@ -1,7 +1,7 @@
 //! The inverse-kinematics solver of a robot, chosen once when the robot is built.
 
 use chain::{Chain, NumericIk};
-use ur_analytic::{SolvePath, UrSolver};
+use ur_analytic::{SolveMode, UrSolver};
 
 /// The solver that answers a robot's inverse kinematics, with the reason it was chosen
 /// (what `dqk info` prints).
@@ -38,9 +38,9 @@ impl IkSolver {
     #[must_use]
     pub fn name(&self) -> &'static str {
         match self {
-            IkSolver::Ur(solver) => match solver.path() {
-                SolvePath::Exact => "closed-form",
-                SolvePath::Refined => "closed-form+refined",
+            IkSolver::Ur(solver) => match solver.mode() {
+                SolveMode::Exact => "closed-form",
+                SolveMode::Refined => "closed-form+refined",
             },
             IkSolver::Numeric(_) => "numeric",
         }
@@ -52,11 +52,11 @@ impl IkSolver {
 pub(crate) fn choose(chain: &Chain) -> (IkSolver, String) {
     match UrSolver::from_chain(chain) {
         Ok(solver) => {
-            let why = match solver.path() {
-                SolvePath::Exact => {
+            let why = match solver.mode() {
+                SolveMode::Exact => {
                     "UR-type arm (joints 2-4 parallel, 1 ⟂ 2, 5 ⟂ 4, 6 ⟂ 5, axes 1-2, 4-5, 5-6 intersecting) whose forward kinematics equals the ideal geometry: the closed form is exact"
                 }
-                SolvePath::Refined => {
+                SolveMode::Refined => {
                     "UR-type arm within the recognition tolerance (10 mrad, 10 mm) whose forward kinematics differs from the nearest ideal geometry by more than 1e-12: closed-form answers refined by Newton steps on the true chain"
                 }
             };
