@@ -58,8 +58,9 @@ pub enum CollideError {
         link: String,
         /// The resolved path.
         path: PathBuf,
-        /// What is wrong, with the line or triangle where known.
-        source: MeshError,
+        /// What is wrong, with the line or triangle where known (boxed: it is large and
+        /// rare, and every other result carrying a [`CollideError`] stays small).
+        source: Box<MeshError>,
     },
     /// A mesh URI could not be resolved to a file.
     #[error("bad mesh URI `{uri}`: {message}")]

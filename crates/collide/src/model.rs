@@ -780,7 +780,7 @@ fn urdf_geometry(
                 source => CollideError::MeshFormat {
                     link: link.to_owned(),
                     path: path.clone(),
-                    source,
+                    source: Box::new(source),
                 },
             })?;
             let scale = scale.map_or([1.0; 3], |s| s.0);
