@@ -275,3 +275,61 @@ pub enum MeshError {
     #[error("the mesh has no (non-degenerate) triangles")]
     NoTriangles,
 }
+
+/// Why a [`Geometry`](crate::Geometry)'s numbers are unusable.
+///
+/// ```
+/// use collide::{Geometry, GeometryError};
+/// let err = Geometry::Sphere { radius: -1.0 }.validate().unwrap_err();
+/// assert_eq!(err, GeometryError::NotPositive { what: "sphere radius", value: -1.0 });
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GeometryError {
+    /// A radius is zero, negative or not finite.
+    #[error("{what} must be finite and positive, got {value}")]
+    NotPositive {
+        /// Which number (e.g. `"capsule radius"`).
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A length or box size is negative or not finite.
+    #[error("{what} must be finite and non-negative, got {value}")]
+    Negative {
+        /// Which number (e.g. `"box size"`).
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A half-space normal is zero or not finite.
+    #[error("half-space normal {normal:?} is zero or not finite")]
+    BadNormal {
+        /// The normal as given.
+        normal: [f64; 3],
+    },
+    /// A mesh has no triangles.
+    #[error("mesh has no triangles")]
+    EmptyMesh,
+    /// A mesh triangle names a vertex the mesh does not have.
+    #[error("mesh triangle {triangle} names vertex {vertex} of a mesh with {vertices} vertices")]
+    VertexOutOfRange {
+        /// Position of the triangle.
+        triangle: usize,
+        /// The vertex index it names.
+        vertex: u32,
+        /// How many vertices the mesh has.
+        vertices: usize,
+    },
+    /// A mesh vertex has a NaN or infinite coordinate.
+    #[error("mesh vertex {vertex} is not finite")]
+    NonFiniteVertex {
+        /// Position of the vertex.
+        vertex: usize,
+    },
+    /// The collision library rejected the triangles.
+    #[error("cannot build the triangle mesh: {message}")]
+    Trimesh {
+        /// The library's message.
+        message: String,
+    },
+}

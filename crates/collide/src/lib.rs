@@ -12,7 +12,7 @@ mod shape;
 mod verdict;
 
 pub use acm::{AllowedCollisionMatrix, DisableReason};
-pub use error::{CollideError, MeshError, MeshPlace};
+pub use error::{CollideError, GeometryError, MeshError, MeshPlace};
 pub use generate::AcmReport;
 pub use mesh::TriangleMesh;
 pub use model::{CollisionModel, MeshMode, ObjectId, ObjectKind, ObjectPair};

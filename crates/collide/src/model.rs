@@ -271,11 +271,11 @@ impl CollisionModel {
             for (index, c) in link.collision.iter().enumerate() {
                 let geometry = urdf_geometry(&link.name, index, &c.geometry, urdf_dir, packages)?;
                 let local = pose(urdf_origin(c.origin.xyz.0, c.origin.rpy.0));
-                let part = Part::new(Some(frame), local, &geometry, mode).map_err(|message| {
+                let part = Part::new(Some(frame), local, &geometry, mode).map_err(|e| {
                     CollideError::BadGeometry {
                         link: link.name.clone(),
                         index,
-                        message,
+                        message: e.to_string(),
                     }
                 })?;
                 if part.unbounded {
@@ -649,7 +649,8 @@ impl CollisionModel {
             index: 0,
             message,
         };
-        let part = Part::new(frame, pose(local), geometry, self.mode).map_err(bad)?;
+        let part =
+            Part::new(frame, pose(local), geometry, self.mode).map_err(|e| bad(e.to_string()))?;
         if part.unbounded && kind != ObjectKind::Obstacle {
             return Err(bad("half-spaces are for static obstacles only".to_owned()));
         }

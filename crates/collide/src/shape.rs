@@ -6,7 +6,7 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::shape::{SharedShape, TriMeshFlags};
 
 use crate::convert::{vector, y_to_z};
-use crate::{MeshMode, TriangleMesh};
+use crate::{GeometryError, MeshMode, TriangleMesh};
 
 /// A solid shape in its own frame, with the URDF's conventions (cylinders and capsules
 /// along z, boxes centred on the origin).
@@ -60,24 +60,24 @@ impl Geometry {
     /// half-space normal is not zero.
     ///
     /// # Errors
-    /// A message saying which number is wrong.
+    /// A [`GeometryError`] saying which number is wrong.
     ///
     /// ```
     /// assert!(collide::Geometry::Box { size: [1.0, f64::NAN, 1.0] }.validate().is_err());
     /// ```
-    pub fn validate(&self) -> Result<(), String> {
-        let positive = |what: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
+    pub fn validate(&self) -> Result<(), GeometryError> {
+        let positive = |what: &'static str, value: f64| {
+            if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(format!("{what} must be finite and positive, got {v}"))
+                Err(GeometryError::NotPositive { what, value })
             }
         };
-        let non_negative = |what: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
+        let non_negative = |what: &'static str, value: f64| {
+            if value.is_finite() && value >= 0.0 {
                 Ok(())
             } else {
-                Err(format!("{what} must be finite and non-negative, got {v}"))
+                Err(GeometryError::Negative { what, value })
             }
         };
         match self {
@@ -97,21 +97,29 @@ impl Geometry {
                 if n.is_finite() && n > 1e-12 {
                     Ok(())
                 } else {
-                    Err(format!(
-                        "half-space normal {normal:?} is zero or not finite"
-                    ))
+                    Err(GeometryError::BadNormal { normal: *normal })
                 }
             }
             Self::Mesh(m) => {
                 if m.triangles.is_empty() {
-                    return Err("mesh has no triangles".to_owned());
+                    return Err(GeometryError::EmptyMesh);
                 }
-                let n = m.vertices.len();
-                if m.triangles.iter().flatten().any(|&i| i as usize >= n) {
-                    return Err("mesh triangle index out of range".to_owned());
+                let vertices = m.vertices.len();
+                for (triangle, t) in m.triangles.iter().enumerate() {
+                    if let Some(&vertex) = t.iter().find(|&&i| i as usize >= vertices) {
+                        return Err(GeometryError::VertexOutOfRange {
+                            triangle,
+                            vertex,
+                            vertices,
+                        });
+                    }
                 }
-                if m.vertices.iter().flatten().any(|c| !c.is_finite()) {
-                    return Err("mesh vertex not finite".to_owned());
+                if let Some(vertex) = m
+                    .vertices
+                    .iter()
+                    .position(|v| !v.iter().all(|c| c.is_finite()))
+                {
+                    return Err(GeometryError::NonFiniteVertex { vertex });
                 }
                 Ok(())
             }
@@ -143,7 +151,7 @@ impl Part {
         local: Pose,
         geometry: &Geometry,
         mode: MeshMode,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, GeometryError> {
         geometry.validate()?;
         let mut local = local;
         let mut solid_mesh = false;
@@ -187,8 +195,11 @@ impl Part {
                         } else {
                             TriMeshFlags::empty()
                         };
-                        SharedShape::trimesh_with_flags(points, triangles, flags)
-                            .map_err(|e| format!("cannot build the triangle mesh: {e}"))?
+                        SharedShape::trimesh_with_flags(points, triangles, flags).map_err(|e| {
+                            GeometryError::Trimesh {
+                                message: e.to_string(),
+                            }
+                        })?
                     }
                 }
             }

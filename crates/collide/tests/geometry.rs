@@ -4,8 +4,8 @@
 mod common;
 
 use collide::{
-    CollideError, CollisionModel, Geometry, MeshError, MeshMode, MeshPlace, PackageMap,
-    TriangleMesh,
+    CollideError, CollisionModel, Geometry, GeometryError, MeshError, MeshMode, MeshPlace,
+    PackageMap, TriangleMesh,
 };
 use common::{ascii_stl, binary_stl, box_mesh, grooved_cylinder, temp_dir};
 use dq_core::{Quaternion, UnitDualQuaternion};
@@ -402,4 +402,66 @@ fn urdf_mesh_scale_is_applied() {
     );
     let m = model(&urdf, Some(&dir), MeshMode::Exact);
     assert_distance(&m, 0.5, 0.3, 1e-12);
+}
+
+#[test]
+fn unusable_geometry_says_which_number() {
+    let cases = [
+        (
+            Geometry::Capsule {
+                radius: 0.0,
+                length: 1.0,
+            },
+            GeometryError::NotPositive {
+                what: "capsule radius",
+                value: 0.0,
+            },
+        ),
+        (
+            Geometry::Cylinder {
+                radius: 1.0,
+                length: -2.0,
+            },
+            GeometryError::Negative {
+                what: "cylinder length",
+                value: -2.0,
+            },
+        ),
+        (
+            Geometry::HalfSpace { normal: [0.0; 3] },
+            GeometryError::BadNormal { normal: [0.0; 3] },
+        ),
+        (
+            Geometry::Mesh(TriangleMesh::default()),
+            GeometryError::EmptyMesh,
+        ),
+        (
+            Geometry::Mesh(TriangleMesh {
+                vertices: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+                triangles: vec![[0, 1, 2], [0, 2, 3]],
+            }),
+            GeometryError::VertexOutOfRange {
+                triangle: 1,
+                vertex: 3,
+                vertices: 3,
+            },
+        ),
+        (
+            Geometry::Mesh(TriangleMesh {
+                vertices: vec![[0.0; 3], [1.0, f64::INFINITY, 0.0], [0.0, 1.0, 0.0]],
+                triangles: vec![[0, 1, 2]],
+            }),
+            GeometryError::NonFiniteVertex { vertex: 1 },
+        ),
+    ];
+    for (geometry, expected) in cases {
+        assert_eq!(geometry.validate(), Err(expected));
+    }
+    assert!(
+        Geometry::Box {
+            size: [0.0, 1.0, 2.0]
+        }
+        .validate()
+        .is_ok()
+    );
 }
