@@ -9,7 +9,7 @@ use std::sync::Arc;
 use crate::check::CheckTask;
 use crate::error::CliError;
 use crate::fk::FkTask;
-use crate::ik::{IkOptions, IkTask, NumericTask};
+use crate::ik::{IkOptions, IkTask, RobotTask};
 use crate::jsonl::{self, Format, LineTask};
 use crate::path::{PathOptions, PathOutput, parse_path_pose};
 use crate::pose::{parse_numbers, parse_pose, parse_pose_ur, pose_from_rotation_vector};
@@ -546,8 +546,8 @@ fn run_ik(
                 format,
             )
         }
-        IkSolver::Numeric(_) => {
-            let mut task = NumericTask::new(robot, options).map_err(usage)?;
+        IkSolver::Generic(_) | IkSolver::Numeric(_) => {
+            let mut task = RobotTask::new(robot, options).map_err(usage)?;
             if let Some(model) = model {
                 task = task.with_collision_model(model);
             }

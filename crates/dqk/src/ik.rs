@@ -122,14 +122,14 @@ impl IkTask {
     ///
     /// # Errors
     /// A message saying why no closed form applies (the recognition's reason), when the
-    /// chain is not a UR-type arm (use [`NumericTask`] then), or that `--seed` does not
+    /// chain is not a UR-type arm (use [`RobotTask`] then), or that `--seed` does not
     /// have six values.
     pub fn new(robot: Arc<Robot>, options: IkOptions) -> Result<Self, String> {
         let solver = match robot.solver() {
             IkSolver::Ur(solver) => UrSolver::clone(solver),
-            IkSolver::Numeric(_) => {
+            IkSolver::Generic(_) | IkSolver::Numeric(_) => {
                 return Err(format!(
-                    "no closed-form IK applies to {} -> {}: {}",
+                    "no UR closed-form IK applies to {} -> {}: {}",
                     robot.chain().base_link(),
                     robot.chain().tip_link(),
                     robot.solver_reason()
@@ -391,31 +391,36 @@ impl LineTask for IkTask {
     }
 }
 
-/// Inverse kinematics of any chain with the chain crate's generic numerical solver
-/// ([`chain::NumericIk`], damped least squares with restarts): one solution per pose, or
-/// none with the errors it reached. Used when no closed form applies.
+/// Inverse kinematics through [`Robot`]'s own answers, for the solvers other than the UR
+/// closed form: the generic analytic solver (every branch of a decomposable arm) and the
+/// numerical solver ([`chain::NumericIk`], damped least squares with restarts: one
+/// solution per pose, or none with the errors it reached).
 #[derive(Clone, Debug)]
-pub struct NumericTask {
+pub struct RobotTask {
     robot: Arc<Robot>,
     ur_input: bool,
+    nearest: bool,
     seed: Option<Vec<f64>>,
     answer: Solutions,
     collision: Option<CollisionFilter>,
 }
 
-impl NumericTask {
-    /// A numerical task for `robot`; `--seed` (one value per joint) is the starting point,
-    /// else the zero vector (clamped into the limits by the solver).
+impl RobotTask {
+    /// A task for `robot`; `--seed` (one value per joint) is the numerical solver's
+    /// starting point, else the zero vector (clamped into the limits by the solver); for
+    /// the generic solver it orders the branches (nearest first) and gives a joint left
+    /// free by a singular pose its value.
     ///
     /// # Errors
     /// A message when the seed has the wrong length, when `--all-turns` is asked (it needs
-    /// the closed form), or when the chain has more joints than the solver handles.
+    /// the UR closed form), or when the chain has more joints than the numerical solver
+    /// handles.
     pub fn new(robot: Arc<Robot>, options: IkOptions) -> Result<Self, String> {
         let n = robot.dof();
         if options.all_turns {
             return Err("--all-turns needs the closed-form solver (a UR-type arm)".to_owned());
         }
-        if n > chain::NUMERIC_IK_MAX_DOF {
+        if matches!(robot.solver(), IkSolver::Numeric(_)) && n > chain::NUMERIC_IK_MAX_DOF {
             return Err(crate::robot::RobotError::TooManyJoints {
                 dof: n,
                 max: chain::NUMERIC_IK_MAX_DOF,
@@ -428,68 +433,70 @@ impl NumericTask {
         Ok(Self {
             robot,
             ur_input: options.ur_input,
+            nearest: options.nearest,
             seed: options.seed,
             answer: Solutions::new(),
             collision: None,
         })
     }
 
-    /// The same task rejecting a solution that collides (`--collision-free`); the
-    /// rejected one is listed with the pair that collided.
+    /// The same task rejecting the solutions that collide (`--collision-free`); the
+    /// rejected ones are listed with the pair that collided. With `--nearest`, the nearest
+    /// free solution is answered.
     #[must_use]
     pub fn with_collision_model(mut self, model: Arc<CollisionModel>) -> Self {
         self.collision = Some(CollisionFilter::new(model));
         self
     }
 
-    /// Solves `pose` from the starting point.
+    /// Solves `pose` under the task's options.
     ///
     /// # Errors
     /// The robot's error for a pose that is not a rigid transform.
     pub fn solve(&mut self, pose: &UnitDualQuaternion) -> Result<(), String> {
-        match &self.seed {
-            Some(seed) => self.robot.ik_nearest_into(pose, seed, &mut self.answer),
-            None => self.robot.ik_into(pose, &mut self.answer),
+        let zeros = vec![0.0; self.robot.dof()];
+        let seed = self.seed.as_deref();
+        // With a collision filter the nearest free solution is wanted: every branch first.
+        let nearest_now = self.nearest && self.collision.is_none();
+        match (seed, nearest_now) {
+            (Some(seed), true) => self.robot.ik_nearest_into(pose, seed, &mut self.answer),
+            (None, true) => self.robot.ik_nearest_into(pose, &zeros, &mut self.answer),
+            (Some(seed), false) => self.robot.ik_seeded_into(pose, seed, &mut self.answer),
+            (None, false) if self.nearest => {
+                self.robot.ik_seeded_into(pose, &zeros, &mut self.answer)
+            }
+            (None, false) => self.robot.ik_into(pose, &mut self.answer),
         }
         .map_err(|e| e.to_string())?;
         if let Some(filter) = &mut self.collision {
             filter.rejected.clear();
-            if let Some(found) = self.answer.as_slice().first() {
-                filter.keep(found.joints());
+            self.answer.retain(|s| filter.keep(s.joints()));
+            if self.nearest {
+                self.answer.truncate(1);
             }
         }
         Ok(())
     }
 
-    /// The solution of the last [`NumericTask::solve`], when it converged (and is free
-    /// with `--collision-free`).
+    /// The solutions of the last [`RobotTask::solve`] (free ones only with
+    /// `--collision-free`).
     #[must_use]
-    pub fn joints(&self) -> Option<&[f64]> {
-        if self.rejected_any() {
-            return None;
-        }
-        self.answer.as_slice().first().map(crate::Solution::joints)
-    }
-
-    fn rejected_any(&self) -> bool {
-        self.collision
-            .as_ref()
-            .is_some_and(|f| !f.rejected.is_empty())
-    }
-
-    fn residual(&self) -> f64 {
-        self.answer
-            .as_slice()
-            .first()
-            .map_or(f64::NAN, crate::Solution::residual)
+    pub fn solutions(&self) -> &[crate::Solution] {
+        self.answer.as_slice()
     }
 
     fn reason(&self) -> String {
         if let Some(filter) = self.collision.as_ref().filter(|f| !f.rejected.is_empty()) {
-            return format!(
-                "the solution found collides ({} rejected)",
-                filter.rejected.len()
-            );
+            return match self.robot.solver() {
+                IkSolver::Numeric(_) => format!(
+                    "the solution found collides ({} rejected)",
+                    filter.rejected.len()
+                ),
+                _ => format!(
+                    "every solution collides ({} rejected)",
+                    filter.rejected.len()
+                ),
+            };
         }
         self.answer
             .reason()
@@ -497,7 +504,7 @@ impl NumericTask {
     }
 }
 
-impl LineTask for NumericTask {
+impl LineTask for RobotTask {
     fn answer_line(&mut self, line: &str) -> Result<(), String> {
         let pose = parse_pose_line(line, self.ur_input)?;
         self.solve(&pose)
@@ -505,20 +512,23 @@ impl LineTask for NumericTask {
 
     fn write_json(&self, out: &mut Vec<u8>) -> std::io::Result<()> {
         out.extend_from_slice(b"{\"solutions\":[");
-        if let Some(joints) = self.joints() {
+        for (i, s) in self.solutions().iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
             out.extend_from_slice(b"{\"joints\":[");
-            for (i, v) in joints.iter().enumerate() {
-                if i > 0 {
+            for (j, v) in s.joints().iter().enumerate() {
+                if j > 0 {
                     out.push(b',');
                 }
                 push_number(out, *v)?;
             }
             out.extend_from_slice(b"],\"residual\":");
-            push_number(out, self.residual())?;
+            push_number(out, s.residual())?;
             out.push(b'}');
         }
-        out.extend_from_slice(b"],\"solver\":\"numeric\"");
-        if self.joints().is_none() {
+        write!(out, "],\"solver\":\"{}\"", self.robot.solver().name())?;
+        if self.solutions().is_empty() {
             out.extend_from_slice(b",\"reason\":");
             serde_json::to_writer(&mut *out, &self.reason())?;
         }
@@ -530,7 +540,11 @@ impl LineTask for NumericTask {
     }
 
     fn write_text_header(&self, out: &mut Vec<u8>, with_line: bool) -> std::io::Result<()> {
-        writeln!(out, "# ik, solver numeric (radians / metres)")?;
+        writeln!(
+            out,
+            "# ik, solver {} (radians / metres)",
+            self.robot.solver().name()
+        )?;
         if with_line {
             write!(out, "{:>8}", "line")?;
         }
@@ -545,14 +559,19 @@ impl LineTask for NumericTask {
         if let Some(n) = line {
             write!(out, "{n:>8}")?;
         }
-        match self.joints() {
-            Some(joints) => {
-                write!(out, "{:>6}", 1)?;
-                write_columns(out, joints)?;
-                writeln!(out, " {:>9.1e}", self.residual())
+        if self.solutions().is_empty() {
+            writeln!(out, "{:>6} no solution: {}", "-", self.reason())?;
+        }
+        for (i, s) in self.solutions().iter().enumerate() {
+            if i > 0 {
+                if let Some(n) = line {
+                    write!(out, "{n:>8}")?;
+                }
             }
-            None => writeln!(out, "{:>6} no solution: {}", "-", self.reason()),
-        }?;
+            write!(out, "{:>6}", i + 1)?;
+            write_columns(out, s.joints())?;
+            writeln!(out, " {:>9.1e}", s.residual())?;
+        }
         match &self.collision {
             Some(filter) => filter.write_text(out, line),
             None => Ok(()),

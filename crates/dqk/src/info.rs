@@ -65,8 +65,15 @@ pub struct HeldInfo {
 pub struct SolverInfo {
     /// `closed-form` (exact UR geometry), `closed-form+refined` (UR-like arm whose
     /// constants differ from the ideal: closed form, then Newton steps on the true chain),
-    /// or `numeric` (any other serial arm: damped least squares with restarts).
+    /// the generic solver's family (`spherical-wrist`, `spherical-shoulder`,
+    /// `three-parallel`, `three-parallel-general`: any other arm whose axes make a
+    /// closed-form family), or `numeric` (any other serial arm: damped least squares with
+    /// restarts).
     pub solver: &'static str,
+    /// The closed-form family of the generic solver (e.g. "spherical wrist (axes 4–6 meet
+    /// at a point), joints 2 ∥ 3"); absent for the other solvers.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub family: Option<String>,
     /// Why this solver: the recognised structure, or the condition that ruled the closed
     /// form out.
     pub reason: String,
@@ -106,10 +113,11 @@ impl SolverInfo {
     pub fn of(robot: &Robot) -> Self {
         let geometry = match robot.solver() {
             IkSolver::Ur(solver) => Some(solver.geometry()),
-            IkSolver::Numeric(_) => None,
+            IkSolver::Generic(_) | IkSolver::Numeric(_) => None,
         };
         Self {
             solver: robot.solver().name(),
+            family: robot.solver().family().map(|f| f.to_string()),
             reason: robot.solver_reason().to_owned(),
             geometry: geometry.map(|g| g.to_array()),
             model: geometry.as_ref().and_then(matching_model),
@@ -178,6 +186,9 @@ impl ChainInfo {
             self.base, self.tip, self.dof
         )?;
         writeln!(out, "ik solver: {}", self.ik.solver)?;
+        if let Some(family) = &self.ik.family {
+            writeln!(out, "  family:  {family}")?;
+        }
         writeln!(out, "  why:     {}", self.ik.reason)?;
         if let Some(g) = self.ik.geometry {
             write!(out, "  geometry (m):")?;

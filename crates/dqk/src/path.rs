@@ -8,7 +8,7 @@ use chain::{Chain, JointLimits, NumericIk};
 use dq_core::UnitDualQuaternion;
 use ur_analytic::{Branch, IkSolution, UrSolver, wrap_angle};
 
-use crate::robot::{IkSolver, Robot, RobotError};
+use crate::robot::{IkSolver, Robot, RobotError, Solutions};
 
 use crate::fk::{write_columns, write_titles};
 use crate::ik::sign_str;
@@ -263,6 +263,7 @@ pub fn plan(
         None => vec![0.0; n],
     };
     let mut numeric_joints = vec![0.0; n];
+    let mut generic = Solutions::new();
     if let IkSolver::Numeric(_) = robot.solver() {
         if n == 0 || n > chain::NUMERIC_IK_MAX_DOF {
             return Err(RobotError::InvalidOption {
@@ -297,6 +298,7 @@ pub fn plan(
             IkSolver::Ur(solver) => {
                 solve_ur_step(solver, &target, reference, previous.and_then(|w| w.branch))
             }
+            IkSolver::Generic(_) => solve_generic_step(robot, &pose, reference, &mut generic),
             IkSolver::Numeric(ik) => {
                 solve_numeric_step(chain, ik, &mut numeric_joints, &target, reference)
             }
@@ -343,7 +345,9 @@ pub fn plan(
             if size > options.max_step {
                 let hint = match robot.solver() {
                     IkSolver::Ur(_) => singularity_hint(&joints),
-                    IkSolver::Numeric(_) => "a singularity or a change of branch".to_owned(),
+                    IkSolver::Generic(_) | IkSolver::Numeric(_) => {
+                        "a singularity or a change of branch".to_owned()
+                    }
                 };
                 return Ok(Path {
                     waypoints,
@@ -421,6 +425,27 @@ fn joint_distance(a: &[f64; 6], b: &[f64; 6]) -> f64 {
         .zip(b)
         .map(|(x, y)| wrap_angle(x - y).powi(2))
         .sum()
+}
+
+/// The generic solver's answer of one waypoint (`pose` in the cell frame): the branch
+/// nearest `reference` (the seed, then the previous waypoint), a joint left free by a
+/// singular pose taken from it.
+fn solve_generic_step(
+    robot: &Robot,
+    pose: &UnitDualQuaternion,
+    reference: &[f64],
+    out: &mut Solutions,
+) -> Result<(Vec<f64>, Option<Branch>), String> {
+    robot
+        .ik_nearest_into(pose, reference, out)
+        .map_err(|e| e.to_string())?;
+    match out.as_slice().first() {
+        Some(found) => Ok((found.joints().to_vec(), None)),
+        None => Err(out.reason().map_or_else(
+            || "no solution".to_owned(),
+            |reason| format!("no solution: {reason}"),
+        )),
+    }
 }
 
 /// The numerical answer of one waypoint, started from `reference`.

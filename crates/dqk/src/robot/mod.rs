@@ -14,6 +14,7 @@ use std::sync::{Arc, OnceLock};
 use chain::{Chain, Link};
 use collide::{CollisionModel, Verdict};
 use dq_core::UnitDualQuaternion;
+use subproblem::{GenericSolver, JointSolutions};
 
 pub use builder::RobotBuilder;
 pub use collision::CollisionReport;
@@ -25,6 +26,45 @@ pub use source::built_in_names;
 
 use crate::path::{Path, PathOptions};
 use collision::CollisionSettings;
+
+/// Which of the generic solver's branches an answer keeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Pick {
+    /// Every branch, in the solver's order.
+    All,
+    /// Every branch, nearest the seed first.
+    Sorted,
+    /// Only the branch nearest the seed.
+    Nearest,
+}
+
+/// Moves each revolute joint of `q` to its 2π variant nearest `reference` among those
+/// within the joint's limits (a joint without limits: the variant nearest `reference`);
+/// false when some joint has no variant within its limits.
+// The limit and 2π-variant code shared by every solver (`chain::turns`) replaces this once
+// its branch is merged.
+fn nearest_allowed_turns(q: &mut [f64], reference: &[f64], joints: &[chain::Joint]) -> bool {
+    use std::f64::consts::TAU;
+    for ((value, target), joint) in q.iter_mut().zip(reference).zip(joints) {
+        let nearest = *value + TAU * ((target - *value) / TAU).round();
+        let Some(limits) = joint.limits() else {
+            *value = nearest;
+            continue;
+        };
+        let allowed = if limits.contains(nearest) {
+            nearest
+        } else if nearest < limits.lower {
+            *value + TAU * ((limits.lower - *value) / TAU).ceil()
+        } else {
+            *value + TAU * ((limits.upper - *value) / TAU).floor()
+        };
+        if !limits.contains(allowed) {
+            return false;
+        }
+        *value = allowed;
+    }
+    true
+}
 
 /// A robot arm: the kinematic chain from its base link to its tip link, a tool centre
 /// point (the tool frame relative to the tip, as set on a UR controller), a mounting (the
@@ -293,6 +333,10 @@ impl Robot {
                 out.set_reason(found.unreachable().map(NoSolution::Unreachable));
                 Ok(())
             }
+            IkSolver::Generic(solver) => {
+                self.solve_generic(solver, &target, None, Pick::All, out);
+                Ok(())
+            }
             IkSolver::Numeric(solver) => self.solve_numeric(solver, &target, None, out),
         }
     }
@@ -360,7 +404,80 @@ impl Robot {
                 }
                 Ok(())
             }
+            IkSolver::Generic(solver) => {
+                self.solve_generic(solver, &target, Some(seed), Pick::Nearest, out);
+                Ok(())
+            }
             IkSolver::Numeric(solver) => self.solve_numeric(solver, &target, Some(seed), out),
+        }
+    }
+
+    /// Every solution of `pose`, nearest `seed` first, a free joint of a singular pose
+    /// taken from the seed (the CLI's `--seed` without `--nearest`); for the numerical
+    /// solver the solution found from the seed.
+    pub(crate) fn ik_seeded_into(
+        &self,
+        pose: &UnitDualQuaternion,
+        seed: &[f64],
+        out: &mut Solutions,
+    ) -> Result<(), RobotError> {
+        match &self.solver {
+            IkSolver::Generic(solver) => {
+                check_rigid("pose", pose)?;
+                check_joints("seed", seed, self.dof())?;
+                let target = self.chain_target(pose);
+                out.clear();
+                self.solve_generic(solver, &target, Some(seed), Pick::Sorted, out);
+                Ok(())
+            }
+            IkSolver::Ur(_) | IkSolver::Numeric(_) => self.ik_nearest_into(pose, seed, out),
+        }
+    }
+
+    /// The generic solver on the chain request `target` (a joint left free by a singular
+    /// pose at `seed`'s value, else 0): every branch with each joint at its 2π variant
+    /// within the limits nearest the seed (zeros without one), a branch with no such
+    /// variant dropped; then `pick`.
+    fn solve_generic(
+        &self,
+        solver: &GenericSolver,
+        target: &UnitDualQuaternion,
+        seed: Option<&[f64]>,
+        pick: Pick,
+        out: &mut Solutions,
+    ) {
+        let mut reference = [0.0; subproblem::FAMILY_DOF];
+        if let Some(seed) = seed {
+            // The generic solver is chosen only for chains of FAMILY_DOF free joints and
+            // the seed was checked against the chain's length.
+            for (r, s) in reference.iter_mut().zip(seed) {
+                *r = *s;
+            }
+        }
+        let mut found = JointSolutions::new();
+        solver.solve_into(target, &reference, &mut found);
+        let mut dropped = 0;
+        for s in &found {
+            let mut moved = *s;
+            if nearest_allowed_turns(&mut moved.q, &reference, self.chain.joints()) {
+                out.push_generic(&moved);
+            } else {
+                dropped += 1;
+            }
+        }
+        match pick {
+            Pick::All => {}
+            Pick::Sorted => out.sort_by_distance(&reference),
+            Pick::Nearest => {
+                out.sort_by_distance(&reference);
+                out.truncate(1);
+            }
+        }
+        if out.is_empty() {
+            out.set_reason(Some(match found.reason() {
+                Some(reason) => NoSolution::Generic(reason),
+                None => NoSolution::OutsideLimits { dropped },
+            }));
         }
     }
 

@@ -90,6 +90,14 @@ impl Solution {
 pub enum NoSolution {
     /// The closed form's reason (out of reach, outside the joint limits, …).
     Unreachable(Unreachable),
+    /// The generic analytic solver's reason (a pose it cannot take, out of reach).
+    Generic(subproblem::NoSolution),
+    /// Every branch of the generic solver has a joint outside its limits at each of its
+    /// 2π variants.
+    OutsideLimits {
+        /// How many branches were dropped.
+        dropped: usize,
+    },
     /// The numerical solver did not meet its tolerances from any start.
     NotConverged {
         /// Restarts it used.
@@ -110,6 +118,11 @@ impl core::fmt::Display for NoSolution {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             NoSolution::Unreachable(reason) => write!(f, "{reason}"),
+            NoSolution::Generic(reason) => write!(f, "{reason}"),
+            NoSolution::OutsideLimits { dropped } => write!(
+                f,
+                "every solution has a joint outside its limits ({dropped} branches dropped)"
+            ),
             NoSolution::NotConverged {
                 restarts,
                 position_error,
@@ -249,9 +262,35 @@ impl Solutions {
         self.commit(Some(s.branch), Some(s.singularity), s.residual);
     }
 
+    /// Appends a solution of the generic solver (no branch signs or singularity flags:
+    /// its families have no common naming of them).
+    pub(crate) fn push_generic(&mut self, s: &subproblem::JointSolution) {
+        self.next_joints(s.q.len()).copy_from_slice(&s.q);
+        self.commit(None, None, s.residual);
+    }
+
     /// Sets why the list is empty.
     pub(crate) fn set_reason(&mut self, reason: Option<NoSolution>) {
         self.reason = reason;
+    }
+
+    /// Keeps only the first `len` solutions.
+    pub(crate) fn truncate(&mut self, len: usize) {
+        self.len = self.len.min(len);
+    }
+
+    /// Orders the solutions by their joint distance to `seed`, nearest first.
+    pub(crate) fn sort_by_distance(&mut self, seed: &[f64]) {
+        let distance = |s: &Solution| -> f64 {
+            s.joints
+                .iter()
+                .zip(seed)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum()
+        };
+        if let Some(answer) = self.items.get_mut(..self.len) {
+            answer.sort_by(|a, b| distance(a).total_cmp(&distance(b)));
+        }
     }
 
     /// Keeps the solutions `keep` accepts, in order; returns how many were dropped.

@@ -1,6 +1,7 @@
 //! The inverse-kinematics solver of a robot, chosen once when the robot is built.
 
 use chain::{Chain, NumericIk};
+use subproblem::{Family, GenericSolver};
 use ur_analytic::{SolvePath, UrSolver};
 
 /// The solver that answers a robot's inverse kinematics, with the reason it was chosen
@@ -20,16 +21,31 @@ pub enum IkSolver {
     /// arm of six free joints. Boxed: the solver carries its calibrated chain and is far
     /// larger than the other variants.
     Ur(Box<UrSolver>),
+    /// The generic analytic solver: any other six-revolute arm whose axes make a
+    /// closed-form family (a spherical wrist or shoulder, three parallel axes); every
+    /// branch. Boxed for the same reason as [`IkSolver::Ur`].
+    Generic(Box<GenericSolver>),
     /// Damped least squares with restarts: any other serial arm, one solution per request.
     Numeric(NumericIk),
-    // The generic analytic solver (crate `subproblem`) becomes a variant here: its test in
-    // `choose` (before the numerical fallback) and an arm in every `match` on `IkSolver`
-    // (the compiler lists them).
+}
+
+/// The stable name of a family as the CLI's `"solver"` field gives it.
+fn family_name(family: Family) -> &'static str {
+    match family {
+        Family::SphericalWrist {
+            reversed: false, ..
+        } => "spherical-wrist",
+        Family::SphericalWrist { reversed: true, .. } => "spherical-shoulder",
+        Family::ThreeParallel { .. } => "three-parallel",
+        Family::ThreeParallelGeneral { .. } => "three-parallel-general",
+    }
 }
 
 impl IkSolver {
-    /// The solver's name as the CLI's `"solver"` field gives it: `closed-form`,
-    /// `closed-form+refined` or `numeric`.
+    /// The solver's name as the CLI's `"solver"` field gives it: `closed-form` or
+    /// `closed-form+refined` (the UR closed form), the family of the generic solver
+    /// (`spherical-wrist`, `spherical-shoulder`, `three-parallel`,
+    /// `three-parallel-general`), or `numeric`.
     ///
     /// ```
     /// let arm = dqk::Robot::new("ur3e").unwrap();
@@ -42,15 +58,32 @@ impl IkSolver {
                 SolvePath::Exact => "closed-form",
                 SolvePath::Refined => "closed-form+refined",
             },
+            IkSolver::Generic(solver) => family_name(solver.family()),
             IkSolver::Numeric(_) => "numeric",
+        }
+    }
+
+    /// The closed-form family of the generic solver (its Display is the family's reason,
+    /// e.g. "spherical wrist (axes 4–6 meet at a point), joints 2 ∥ 3"); `None` for the
+    /// other solvers.
+    ///
+    /// ```
+    /// assert_eq!(dqk::Robot::new("ur5").unwrap().solver().family(), None);
+    /// ```
+    #[must_use]
+    pub fn family(&self) -> Option<Family> {
+        match self {
+            IkSolver::Generic(solver) => Some(solver.family()),
+            IkSolver::Ur(_) | IkSolver::Numeric(_) => None,
         }
     }
 }
 
-/// Chooses the solver of `chain` and says why: the closed form when the chain is a UR-type
-/// arm, else the numerical solver with the condition that ruled the closed form out.
+/// Chooses the solver of `chain` and says why: the UR closed form when the chain is a
+/// UR-type arm, else the generic analytic solver when its axes make a family, else the
+/// numerical solver with the conditions that ruled both closed forms out.
 pub(crate) fn choose(chain: &Chain) -> (IkSolver, String) {
-    match UrSolver::from_chain(chain) {
+    let not_ur = match UrSolver::from_chain(chain) {
         Ok(solver) => {
             let why = match solver.path() {
                 SolvePath::Exact => {
@@ -60,12 +93,22 @@ pub(crate) fn choose(chain: &Chain) -> (IkSolver, String) {
                     "UR-type arm within the recognition tolerance (10 mrad, 10 mm) whose forward kinematics differs from the nearest ideal geometry by more than 1e-12: closed-form answers refined by Newton steps on the true chain"
                 }
             };
-            (IkSolver::Ur(Box::new(solver)), why.to_owned())
+            return (IkSolver::Ur(Box::new(solver)), why.to_owned());
         }
-        Err(e) => (
+        Err(e) => e,
+    };
+    match GenericSolver::from_chain(chain) {
+        Ok(solver) => {
+            let why = format!(
+                "{}: the generic closed form (geometric subproblems) gives every branch; not the UR closed form: {not_ur}",
+                solver.family()
+            );
+            (IkSolver::Generic(Box::new(solver)), why)
+        }
+        Err(not_decomposable) => (
             IkSolver::Numeric(NumericIk::default()),
             format!(
-                "no closed form: {e}; the generic numerical solver (damped least squares with restarts, one solution per pose) answers"
+                "no closed form: {not_ur}; not decomposable: {not_decomposable}; the generic numerical solver (damped least squares with restarts, one solution per pose) answers"
             ),
         ),
     }
