@@ -1,0 +1,400 @@
+//! The generic analytic solver behind `Robot` and the CLI: a spherical-wrist arm (KUKA
+//! KR 6 R900) and a Franka Panda with joint 7 held (a spherical shoulder) round-trip on
+//! every branch, with a tool and a mounting too; `dqk ik` names the family in `"solver"`,
+//! `dqk info` prints it; bad and unreachable poses give a reason, never a panic; an arm of
+//! no family still gets the numerical solver with both reasons.
+
+mod common;
+use common::*;
+
+use dq_core::{Quaternion, UnitDualQuaternion};
+use dqk::{IkSolver, NoSolution, Robot};
+use proptest::prelude::*;
+
+fn data_file(name: &str) -> String {
+    format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn kuka() -> Robot {
+    Robot::from_urdf_file(data_file("kr6_r900.urdf"))
+        .build()
+        .unwrap()
+}
+
+fn panda_held(joint7: f64) -> Robot {
+    Robot::from_urdf_file(data_file("panda.urdf"))
+        .lock("joint7", joint7)
+        .build()
+        .unwrap()
+}
+
+fn tooled(builder: dqk::RobotBuilder) -> Robot {
+    let tcp =
+        UnitDualQuaternion::from_axis_angle_translation([0.0, 0.6, 0.8], 0.4, [0.01, -0.02, 0.12]);
+    let mount =
+        UnitDualQuaternion::from_axis_angle_translation([1.0, 0.0, 0.0], 0.3, [0.5, -0.2, 0.8]);
+    builder.tcp(tcp).mount(mount).build().unwrap()
+}
+
+/// Joint values drawn from `unit` (each in [0, 1)) within the robot's limits, and within
+/// (−π, π] for an unlimited joint.
+fn within_limits(robot: &Robot, unit: &[f64]) -> Vec<f64> {
+    robot
+        .chain()
+        .joints()
+        .iter()
+        .zip(unit)
+        .map(|(j, u)| {
+            let (lo, hi) = j
+                .limits()
+                .map_or((-3.1, 3.1), |l| (l.lower.max(-6.2), l.upper.min(6.2)));
+            // Keep off the bounds by a margin the polish cannot cross.
+            lo + 1e-6 + u * (hi - lo - 2e-6)
+        })
+        .collect()
+}
+
+/// Every solution reproduces `pose` (1e-12 in metres and radians), `q`'s branch is among
+/// them, each lies within its limits, and the solution nearest `q` is `q` itself.
+fn assert_round_trip(robot: &Robot, q: &[f64]) {
+    let pose = robot.fk(q).unwrap();
+    let found = robot.ik(&pose).unwrap();
+    assert!(!found.is_empty(), "{q:?}: {:?}", found.reason());
+    for s in &found {
+        let d = robot.fk(s.joints()).unwrap().distance(pose);
+        assert!(d.within(1e-12, 1e-12), "{:?} misses by {d:?}", s.joints());
+        assert!(s.residual() <= 1e-12);
+        for (v, j) in s.joints().iter().zip(robot.chain().joints()) {
+            assert!(
+                j.limits().is_none_or(|l| l.contains(*v)),
+                "{v} outside {j:?}"
+            );
+        }
+    }
+    // One representative per branch: `q` may be another 2π variant of it.
+    let same_branch = |a: &[f64]| {
+        a.iter().zip(q).all(|(x, y)| {
+            let d = (x - y).rem_euclid(std::f64::consts::TAU);
+            d.min(std::f64::consts::TAU - d) < 1e-9
+        })
+    };
+    assert!(
+        found.iter().any(|s| same_branch(s.joints())),
+        "{q:?} not among {:?}",
+        found
+            .iter()
+            .map(|s| s.joints().to_vec())
+            .collect::<Vec<_>>()
+    );
+    let nearest = robot.ik_nearest(&pose, q).unwrap();
+    assert_eq!(nearest.len(), 1);
+    assert!(max_diff(nearest.as_slice()[0].joints(), q) < 1e-9);
+}
+
+#[test]
+fn the_solver_is_chosen_once_and_named_by_its_family() {
+    let arm = kuka();
+    assert!(matches!(arm.solver(), IkSolver::Generic(_)));
+    assert_eq!(arm.solver().name(), "spherical-wrist");
+    let family = arm.solver().family().unwrap().to_string();
+    assert_eq!(
+        family,
+        "spherical wrist (axes 4–6 meet at a point), joints 2 ∥ 3"
+    );
+    assert!(arm.solver_reason().starts_with(&family));
+    assert!(arm.solver_reason().contains("not a UR-type arm"));
+
+    let panda = panda_held(0.3);
+    assert_eq!(panda.dof(), 6);
+    assert_eq!(panda.solver().name(), "spherical-shoulder");
+    assert!(
+        panda
+            .solver_reason()
+            .starts_with("spherical shoulder (axes 1–3 meet at a point), joints 5 ∩ 6")
+    );
+    // Seven free joints: no family, and no numerical limit either.
+    let free = Robot::from_urdf_file(data_file("panda.urdf"))
+        .build()
+        .unwrap();
+    assert_eq!(free.solver().name(), "numeric");
+    assert!(free.solver_reason().contains("not decomposable"));
+    // The UR arms keep their closed form.
+    assert_eq!(Robot::new("ur10e").unwrap().solver().name(), "closed-form");
+}
+
+#[test]
+fn an_arm_of_no_family_gets_the_numerical_solver_with_both_reasons() {
+    let wrist = Robot::builder("ur5").tip("wrist_2_link").build().unwrap();
+    assert_eq!(wrist.solver().name(), "numeric");
+    let why = wrist.solver_reason();
+    assert!(why.contains("has 5 moving joints"), "{why}");
+    assert!(why.contains("not decomposable"), "{why}");
+    assert!(why.contains("closed-form families take 6"), "{why}");
+
+    let run = dqk(&["info", "--robot", "ur5", "--tip", "wrist_2_link"], "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let info = run.json();
+    assert_eq!(info["ik"]["solver"], "numeric");
+    assert!(info["ik"].get("family").is_none());
+    assert!(
+        info["ik"]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("not decomposable")
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn kuka_round_trips_on_every_branch(unit in prop::collection::vec(0.0..1.0f64, 6)) {
+        let arm = kuka();
+        assert_round_trip(&arm, &within_limits(&arm, &unit));
+    }
+
+    #[test]
+    fn kuka_with_a_tool_and_a_mounting_round_trips(unit in prop::collection::vec(0.0..1.0f64, 6)) {
+        let arm = tooled(Robot::from_urdf_file(data_file("kr6_r900.urdf")));
+        assert_eq!(arm.solver().name(), "spherical-wrist");
+        assert_round_trip(&arm, &within_limits(&arm, &unit));
+    }
+
+    #[test]
+    fn panda_with_joint_7_held_round_trips(
+        unit in prop::collection::vec(0.0..1.0f64, 6),
+        held in -2.8..2.8f64,
+    ) {
+        let arm = panda_held(held);
+        assert_round_trip(&arm, &within_limits(&arm, &unit));
+        let tooled = tooled(Robot::from_urdf_file(data_file("panda.urdf")).lock("joint7", held));
+        assert_eq!(tooled.solver().name(), "spherical-shoulder");
+        assert_round_trip(&tooled, &within_limits(&tooled, &unit));
+    }
+}
+
+#[test]
+fn unreachable_and_bad_poses_give_a_reason() {
+    let arm = kuka();
+    let far = UnitDualQuaternion::from_rotation_translation(Quaternion::IDENTITY, [5.0, 0.0, 0.0]);
+    let none = arm.ik(&far).unwrap();
+    assert!(none.is_empty());
+    assert!(
+        matches!(none.reason(), Some(NoSolution::Generic(_))),
+        "{:?}",
+        none.reason()
+    );
+    assert!(none.reason().unwrap().to_string().contains("out of reach"));
+    let nearest = arm.ik_nearest(&far, &[0.0; 6]).unwrap();
+    assert!(nearest.is_empty() && nearest.reason().is_some());
+
+    // Off unit by 1e-7: within what the type's debug check lets through.
+    let scaled = UnitDualQuaternion::from_parts_unchecked(
+        Quaternion::new(1.0 + 1e-7, 0.0, 0.0, 0.0),
+        Quaternion::new(0.0, 0.0, 0.0, 0.0),
+    );
+    assert!(matches!(
+        arm.ik(&scaled),
+        Err(dqk::RobotError::NotRigid { what: "pose", .. })
+    ));
+    assert!(matches!(
+        arm.ik_nearest(&scaled, &[0.0; 6]),
+        Err(dqk::RobotError::NotRigid { what: "pose", .. })
+    ));
+
+    let kuka = data_file("kr6_r900.urdf");
+    let far = dqk(&["ik", "--robot", &kuka, "--pose", "5,0,0,1,0,0,0"], "");
+    assert_eq!(far.code, 0, "{}", far.stderr);
+    let answer = far.json();
+    assert_eq!(answer["solutions"].as_array().unwrap().len(), 0);
+    assert_eq!(answer["solver"], "spherical-wrist");
+    assert!(answer["reason"].as_str().unwrap().contains("out of reach"));
+    for pose in [
+        "0.5,0,0.5,NaN,0,0,0",
+        "0.5,0,0.5,2,0,0,0",
+        "0.5,0,inf,1,0,0,0",
+    ] {
+        let run = dqk(&["ik", "--robot", &kuka, "--pose", pose], "");
+        assert_eq!(run.code, 2, "{pose}: {} {}", run.stdout, run.stderr);
+        assert!(run.stderr.contains("--pose"), "{pose}: {}", run.stderr);
+    }
+    // Per line: the bad line is answered with its error and the run goes on.
+    let lines = "{\"translation\":[0.5,0,0.5],\"rotation\":[2,0,0,0]}\n{\"translation\":[5,0,0],\"rotation\":[1,0,0,0]}\n";
+    let run = dqk(&["ik", "--robot", &kuka, "--input", "-"], lines);
+    assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
+}
+
+/// The pose `dqk fk` gives for `q` as `x,y,z,qw,qx,qy,qz`.
+fn fk_csv(args: &[&str], q: &[f64]) -> String {
+    let q = csv(q);
+    let mut all = vec!["fk"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--joints", &q]);
+    let run = dqk(&all, "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let v = run.json();
+    let mut pose = numbers(&v["translation"]);
+    pose.extend(numbers(&v["rotation"]));
+    csv(&pose)
+}
+
+/// `dqk ik` of `dqk fk`: the family named, every answer reproducing the pose, `q` among
+/// them, and `--nearest --seed q` answering `q`.
+fn cli_round_trip(args: &[&str], q: &[f64], family: &str) {
+    let pose = fk_csv(args, q);
+    let mut ik = vec!["ik"];
+    ik.extend_from_slice(args);
+    ik.extend_from_slice(&["--pose", &pose]);
+    let run = dqk(&ik, "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let answer = run.json();
+    assert_eq!(answer["solver"], family);
+    let solutions = answer["solutions"].as_array().unwrap();
+    assert!(!solutions.is_empty(), "{answer}");
+    let reference = fk_csv(args, q);
+    let reference: Vec<f64> = reference.split(',').map(|x| x.parse().unwrap()).collect();
+    for s in solutions {
+        let joints = numbers(&s["joints"]);
+        let back: Vec<f64> = fk_csv(args, &joints)
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        // Rotation quaternions agree up to sign.
+        let same = max_diff(&back[..3], &reference[..3]) < 1e-12
+            && (max_diff(&back[3..], &reference[3..]) < 1e-12
+                || max_diff(
+                    &back[3..],
+                    &reference[3..].iter().map(|x| -x).collect::<Vec<_>>(),
+                ) < 1e-12);
+        assert!(same, "{joints:?} gives {back:?}, not {reference:?}");
+        assert!(s["residual"].as_f64().unwrap() <= 1e-12);
+    }
+    assert!(
+        solutions
+            .iter()
+            .any(|s| max_diff(&numbers(&s["joints"]), q) < 1e-9)
+    );
+    let seed = csv(q);
+    ik.extend_from_slice(&["--nearest", "--seed", &seed]);
+    let run = dqk(&ik, "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let nearest = run.json();
+    assert_eq!(nearest["solver"], family);
+    let only = nearest["solutions"].as_array().unwrap();
+    assert_eq!(only.len(), 1);
+    assert!(max_diff(&numbers(&only[0]["joints"]), q) < 1e-9);
+}
+
+#[test]
+fn cli_ik_names_the_family_and_round_trips() {
+    let kuka = data_file("kr6_r900.urdf");
+    let q = [0.1, -0.5, 0.4, 0.3, 0.6, -0.2];
+    cli_round_trip(&["--robot", &kuka], &q, "spherical-wrist");
+    cli_round_trip(
+        &["--robot", &kuka, "--tcp", "0.01,-0.02,0.15,0.1,-0.2,0.3"],
+        &q,
+        "spherical-wrist",
+    );
+    let panda = data_file("panda.urdf");
+    let q = [0.2, -0.4, 0.3, -1.8, 0.5, 1.9];
+    cli_round_trip(
+        &["--robot", &panda, "--lock", "joint7=0.7"],
+        &q,
+        "spherical-shoulder",
+    );
+    cli_round_trip(
+        &[
+            "--robot",
+            &panda,
+            "--lock",
+            "joint7=-1.1",
+            "--tcp",
+            "0,0,0.1,0,0,0.785",
+        ],
+        &q,
+        "spherical-shoulder",
+    );
+}
+
+#[test]
+fn cli_info_prints_the_family_and_the_reason() {
+    let panda = data_file("panda.urdf");
+    let run = dqk(&["info", "--robot", &panda, "--lock", "joint7=0.3"], "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let info = run.json();
+    let family = "spherical shoulder (axes 1–3 meet at a point), joints 5 ∩ 6";
+    assert_eq!(info["ik"]["solver"], "spherical-shoulder");
+    assert_eq!(info["ik"]["family"], family);
+    let reason = info["ik"]["reason"].as_str().unwrap();
+    assert!(
+        reason.starts_with(family) && reason.contains("not a UR-type arm"),
+        "{reason}"
+    );
+    assert_eq!(info["dof"], 6);
+
+    let text = dqk(
+        &["info", "--robot", &panda, "--lock", "joint7=0.3", "--text"],
+        "",
+    );
+    assert_eq!(text.code, 0, "{}", text.stderr);
+    assert!(
+        text.stdout.contains("ik solver: spherical-shoulder"),
+        "{}",
+        text.stdout
+    );
+    assert!(
+        text.stdout.contains(&format!("  family:  {family}")),
+        "{}",
+        text.stdout
+    );
+
+    let kuka = dqk(&["info", "--robot", &data_file("kr6_r900.urdf")], "");
+    assert_eq!(kuka.json()["ik"]["solver"], "spherical-wrist");
+    // A UR arm: no family key, the closed form as before.
+    let ur = dqk(&["info", "--robot", "ur5"], "").json();
+    assert_eq!(ur["ik"]["solver"], "closed-form");
+    assert!(ur["ik"].get("family").is_none());
+}
+
+#[test]
+fn cli_text_answers_and_paths_use_the_generic_solver() {
+    let kuka = data_file("kr6_r900.urdf");
+    let q = [0.1, -0.5, 0.4, 0.3, 0.6, -0.2];
+    let pose = fk_csv(&["--robot", &kuka], &q);
+    let run = dqk(&["ik", "--robot", &kuka, "--pose", &pose, "--text"], "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(
+        run.stdout.starts_with("# ik, solver spherical-wrist"),
+        "{}",
+        run.stdout
+    );
+    assert!(run.stdout.lines().count() >= 3, "{}", run.stdout);
+    // --all-turns needs the UR closed form (the generic solver lists each branch once).
+    let turns = dqk(
+        &["ik", "--robot", &kuka, "--pose", &pose, "--all-turns"],
+        "",
+    );
+    assert_eq!(turns.code, 2);
+}
+
+#[test]
+fn a_cartesian_path_stays_on_one_branch_of_the_generic_solver() {
+    let arm = panda_held(0.4);
+    let q = [0.2, -0.4, 0.3, -1.8, 0.5, 1.9];
+    let from = arm.fk(&q).unwrap();
+    let to = from
+        * UnitDualQuaternion::from_axis_angle_translation([0.0, 0.0, 1.0], 0.2, [0.03, 0.0, 0.05]);
+    let options = dqk::PathOptions {
+        seed: Some(q.to_vec()),
+        ..dqk::PathOptions::default()
+    };
+    let path = arm.path(&from, &to, &options).unwrap();
+    assert!(path.stop.is_none(), "{:?}", path.stop);
+    assert_eq!(path.waypoints.len(), options.steps + 1);
+    assert!(max_diff(&path.waypoints[0].joints, &q) < 1e-9);
+    for w in &path.waypoints {
+        let d = arm.fk(&w.joints).unwrap().distance(w.pose);
+        assert!(d.within(1e-12, 1e-12), "step {}: {d:?}", w.step);
+        assert!(w.joint_step <= options.max_step);
+    }
+}
