@@ -42,8 +42,8 @@ struct Cli {
 enum Command {
     /// Forward kinematics: joint values → tool pose {"translation":[x,y,z],"rotation":[w,x,y,z]}.
     Fk(FkArgs),
-    /// Inverse kinematics: tool pose → every joint solution (UR closed form; a numerical
-    /// solver for other arms).
+    /// Inverse kinematics: tool pose → every joint solution (UR closed form; the generic
+    /// closed form of decomposable arms; a numerical solver for the rest).
     Ik(IkArgs),
     /// Collision check: joint values →
     /// {"collides":bool,"pairs":[["a","b"],...],"min_distance":d} (URDF collision

@@ -18,8 +18,9 @@ use crate::pose::{expect_len, parse_pose_line};
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct IkOptions {
     /// `--seed`: for the closed form (six values) sort the solutions by joint distance to
-    /// it and take θ6 from it at wrist singularities; for the numerical solver (one value
-    /// per joint) the starting point.
+    /// it and take θ6 from it at wrist singularities; for the generic closed form (one
+    /// value per joint) sort by it and take a joint left free by a singular pose from it;
+    /// for the numerical solver (one value per joint) the starting point.
     pub seed: Option<Vec<f64>>,
     /// `--nearest`: answer only the solution nearest the seed (zeros without a seed), each
     /// joint at its 2π variant within the limits nearest the seed.

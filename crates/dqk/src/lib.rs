@@ -15,8 +15,9 @@
 //! [`Robot::builder`] sets the chain's base and tip links, a tool centre point, the
 //! robot's mounting in a cell frame, and how its collision model is built (mesh mode,
 //! package folders, SRDF, floor). The IK solver is chosen once per robot ([`IkSolver`]:
-//! the UR closed form for UR-type arms, else a numerical solver), and every solver
-//! honours the tool and the mounting.
+//! the UR closed form for UR-type arms, else the generic closed form when the arm's axes
+//! make a family (a spherical wrist or shoulder, three parallel axes), else a numerical
+//! solver), and every solver honours the tool, the mounting and held joints.
 //!
 //! The `dqk` binary (`dqk fk`, `ik`, `check`, `info`, `path`; see `crates/dqk/README.md`)
 //! only calls [`run`]:

@@ -215,8 +215,8 @@ impl Robot {
         &self.solver
     }
 
-    /// Why that solver: the recognised structure, or the condition that ruled the closed
-    /// form out.
+    /// Why that solver: the recognised structure (the family, for the generic closed
+    /// form), or the conditions that ruled the closed forms out.
     ///
     /// ```
     /// let wrist = dqk::Robot::builder("ur5").tip("wrist_2_link").build().unwrap();
@@ -286,8 +286,9 @@ impl Robot {
     }
 
     /// Every solution of `pose` (the tool centre point in the cell frame): up to eight
-    /// branches from the closed form, one from the numerical solver (started at zeros),
-    /// or none with the reason.
+    /// branches from the UR or the generic closed form (the generic one's joints at their
+    /// 2π variant within the limits nearest zero), one from the numerical solver (started
+    /// at zeros), or none with the reason.
     ///
     /// # Errors
     /// [`RobotError::NotRigid`] for a pose that is not a rigid transform;
@@ -343,7 +344,9 @@ impl Robot {
 
     /// The solution nearest `seed` (one value per joint): for the closed form the branch
     /// nearest it with every joint at its 2π variant within the limits nearest it (θ6 taken
-    /// from it at a wrist singularity); for the numerical solver the solution found from it.
+    /// from it at a wrist singularity), likewise for the generic closed form (a joint left
+    /// free by a singular pose taken from it); for the numerical solver the solution found
+    /// from it.
     /// At most one solution, or none with the reason.
     ///
     /// # Errors
