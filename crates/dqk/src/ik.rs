@@ -401,6 +401,7 @@ pub struct RobotTask {
     robot: Arc<Robot>,
     ur_input: bool,
     nearest: bool,
+    /// `--seed`, else zeros when `--nearest` asks for the solution nearest them.
     seed: Option<Vec<f64>>,
     answer: Solutions,
     collision: Option<CollisionFilter>,
@@ -431,11 +432,15 @@ impl RobotTask {
         if let Some(seed) = &options.seed {
             expect_len(seed, n, "--seed")?;
         }
+        let seed = match options.seed {
+            None if options.nearest => Some(vec![0.0; n]),
+            seed => seed,
+        };
         Ok(Self {
             robot,
             ur_input: options.ur_input,
             nearest: options.nearest,
-            seed: options.seed,
+            seed,
             answer: Solutions::new(),
             collision: None,
         })
@@ -455,18 +460,12 @@ impl RobotTask {
     /// # Errors
     /// The robot's error for a pose that is not a rigid transform.
     pub fn solve(&mut self, pose: &UnitDualQuaternion) -> Result<(), String> {
-        let zeros = vec![0.0; self.robot.dof()];
-        let seed = self.seed.as_deref();
         // With a collision filter the nearest free solution is wanted: every branch first.
         let nearest_now = self.nearest && self.collision.is_none();
-        match (seed, nearest_now) {
+        match (self.seed.as_deref(), nearest_now) {
             (Some(seed), true) => self.robot.ik_nearest_into(pose, seed, &mut self.answer),
-            (None, true) => self.robot.ik_nearest_into(pose, &zeros, &mut self.answer),
             (Some(seed), false) => self.robot.ik_seeded_into(pose, seed, &mut self.answer),
-            (None, false) if self.nearest => {
-                self.robot.ik_seeded_into(pose, &zeros, &mut self.answer)
-            }
-            (None, false) => self.robot.ik_into(pose, &mut self.answer),
+            (None, _) => self.robot.ik_into(pose, &mut self.answer),
         }
         .map_err(|e| e.to_string())?;
         if let Some(filter) = &mut self.collision {

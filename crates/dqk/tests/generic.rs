@@ -144,6 +144,58 @@ fn an_arm_of_no_family_gets_the_numerical_solver_with_both_reasons() {
     );
 }
 
+/// Six revolute joints whose axes neither meet nor are parallel anywhere.
+const SKEW_URDF: &str = r#"<robot name="skew">
+  <link name="l0"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="l4"/><link name="l5"/><link name="l6"/>
+  <joint name="j1" type="revolute"><parent link="l0"/><child link="l1"/><origin xyz="0 0 0.3" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.05 0.1 0.1" rpy="0.7 0.2 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/><origin xyz="0.3 0.04 0.02" rpy="0.3 -0.5 0.4"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j4" type="revolute"><parent link="l3"/><child link="l4"/><origin xyz="0.25 -0.03 0.06" rpy="0.9 0.1 -0.3"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j5" type="revolute"><parent link="l4"/><child link="l5"/><origin xyz="0.1 0.07 -0.02" rpy="-0.6 0.4 0.2"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j6" type="revolute"><parent link="l5"/><child link="l6"/><origin xyz="0.08 0.02 0.05" rpy="0.2 0.8 -0.1"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+</robot>"#;
+
+#[test]
+fn a_six_joint_arm_of_no_family_stays_numeric_and_says_why() {
+    let skew = Robot::from_urdf_str(SKEW_URDF).build().unwrap();
+    assert!(matches!(skew.solver(), IkSolver::Numeric(_)));
+    assert_eq!(skew.solver().family(), None);
+    let why = skew.solver_reason();
+    assert!(why.contains("not a UR-type arm"), "{why}");
+    assert!(
+        why.contains("not decomposable: no closed-form family"),
+        "{why}"
+    );
+    // It still answers, one solution from the seed.
+    let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+    let pose = skew.fk(&q).unwrap();
+    let found = skew
+        .ik_nearest(&pose, &[0.15, 0.25, 0.25, 0.45, 0.45, 0.55])
+        .unwrap();
+    assert_eq!(found.len(), 1);
+    let d = skew
+        .fk(found.as_slice()[0].joints())
+        .unwrap()
+        .distance(pose);
+    assert!(d.within(1e-9, 1e-9), "{d:?}");
+
+    let file = std::env::temp_dir().join(format!("dqk-generic-skew-{}.urdf", std::process::id()));
+    std::fs::write(&file, SKEW_URDF).unwrap();
+    let path = file.to_string_lossy().into_owned();
+    let info = dqk(&["info", "--robot", &path], "");
+    let _ = std::fs::remove_file(&file);
+    assert_eq!(info.code, 0, "{}", info.stderr);
+    let info = info.json();
+    assert_eq!(info["ik"]["solver"], "numeric");
+    assert!(info["ik"].get("family").is_none());
+    assert!(
+        info["ik"]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("not decomposable")
+    );
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
@@ -357,7 +409,7 @@ fn cli_info_prints_the_family_and_the_reason() {
 }
 
 #[test]
-fn cli_text_answers_and_paths_use_the_generic_solver() {
+fn cli_text_answers_name_the_family_and_all_turns_is_refused() {
     let kuka = data_file("kr6_r900.urdf");
     let q = [0.1, -0.5, 0.4, 0.3, 0.6, -0.2];
     let pose = fk_csv(&["--robot", &kuka], &q);
@@ -396,5 +448,30 @@ fn a_cartesian_path_stays_on_one_branch_of_the_generic_solver() {
         let d = arm.fk(&w.joints).unwrap().distance(w.pose);
         assert!(d.within(1e-12, 1e-12), "step {}: {d:?}", w.step);
         assert!(w.joint_step <= options.max_step);
+    }
+}
+
+#[test]
+fn at_a_wrist_singularity_the_free_joint_comes_from_the_seed() {
+    let arm = kuka();
+    // Joint 5 at 0: joints 4 and 6 turn about one line; only their sum is fixed.
+    let q = [0.2, -0.6, 0.5, 0.7, 0.0, -0.3];
+    let pose = arm.fk(&q).unwrap();
+    let nearest = arm.ik_nearest(&pose, &q).unwrap();
+    assert_eq!(nearest.len(), 1, "{:?}", nearest.reason());
+    assert!(max_diff(nearest.as_slice()[0].joints(), &q) < 1e-9);
+    let other = [0.2, -0.6, 0.5, 1.1, 0.0, -0.7];
+    let moved = arm.ik_nearest(&pose, &other).unwrap();
+    assert!(
+        max_diff(moved.as_slice()[0].joints(), &other) < 1e-9,
+        "{moved:?}"
+    );
+    for s in &arm.ik(&pose).unwrap() {
+        assert!(
+            arm.fk(s.joints())
+                .unwrap()
+                .distance(pose)
+                .within(1e-12, 1e-12)
+        );
     }
 }
