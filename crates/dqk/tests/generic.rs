@@ -117,7 +117,7 @@ fn the_solver_is_chosen_once_and_named_by_its_family() {
         .build()
         .unwrap();
     assert_eq!(free.solver().name(), "numeric");
-    assert!(free.solver_reason().contains("not decomposable"));
+    assert!(free.solver_reason().contains("no generic closed form"));
     // The UR arms keep their closed form.
     assert_eq!(Robot::new("ur10e").unwrap().solver().name(), "closed-form");
 }
@@ -128,8 +128,11 @@ fn an_arm_of_no_family_gets_the_numerical_solver_with_both_reasons() {
     assert_eq!(wrist.solver().name(), "numeric");
     let why = wrist.solver_reason();
     assert!(why.contains("has 5 moving joints"), "{why}");
-    assert!(why.contains("not decomposable"), "{why}");
-    assert!(why.contains("closed-form families take 6"), "{why}");
+    assert!(why.contains("no generic closed form"), "{why}");
+    assert!(
+        why.contains("the generic closed form is chosen for 6"),
+        "{why}"
+    );
 
     let run = dqk(&["info", "--robot", "ur5", "--tip", "wrist_2_link"], "");
     assert_eq!(run.code, 0, "{}", run.stderr);
@@ -140,7 +143,7 @@ fn an_arm_of_no_family_gets_the_numerical_solver_with_both_reasons() {
         info["ik"]["reason"]
             .as_str()
             .unwrap()
-            .contains("not decomposable")
+            .contains("no generic closed form")
     );
 }
 
@@ -163,7 +166,7 @@ fn a_six_joint_arm_of_no_family_stays_numeric_and_says_why() {
     let why = skew.solver_reason();
     assert!(why.contains("not a UR-type arm"), "{why}");
     assert!(
-        why.contains("not decomposable: no closed-form family"),
+        why.contains("no generic closed form: no closed-form family"),
         "{why}"
     );
     // It still answers, one solution from the seed.
@@ -192,7 +195,7 @@ fn a_six_joint_arm_of_no_family_stays_numeric_and_says_why() {
         info["ik"]["reason"]
             .as_str()
             .unwrap()
-            .contains("not decomposable")
+            .contains("no generic closed form")
     );
 }
 

@@ -463,7 +463,7 @@ impl Robot {
         for s in &found {
             let mut moved = *s;
             if nearest_allowed_turns(&mut moved.q, &reference, self.chain.joints()) {
-                out.push_generic(&moved);
+                out.push_generic(&moved, self.dof());
             } else {
                 dropped += 1;
             }

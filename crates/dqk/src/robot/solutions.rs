@@ -264,8 +264,11 @@ impl Solutions {
 
     /// Appends a solution of the generic solver (no branch signs or singularity flags:
     /// its families have no common naming of them).
-    pub(crate) fn push_generic(&mut self, s: &subproblem::JointSolution) {
-        self.next_joints(s.q.len()).copy_from_slice(&s.q);
+    /// `dof` is the chain's joint count: a five-joint chain's answers carry a sixth value,
+    /// 0, that is not a joint.
+    pub(crate) fn push_generic(&mut self, s: &subproblem::JointSolution, dof: usize) {
+        let joints = s.q.get(..dof).unwrap_or(&s.q);
+        self.next_joints(joints.len()).copy_from_slice(joints);
         self.commit(None, None, s.residual);
     }
 

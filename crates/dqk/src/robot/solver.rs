@@ -97,7 +97,19 @@ pub(crate) fn choose(chain: &Chain) -> (IkSolver, String) {
         }
         Err(e) => e,
     };
-    match GenericSolver::from_chain(chain) {
+    // The generic solver also takes five-joint arms (a virtual sixth joint), but the CLI
+    // contract answers them numerically (every pose gets its nearest reachable attempt);
+    // it is chosen for six free joints only.
+    let generic = if chain.dof() == subproblem::FAMILY_DOF {
+        GenericSolver::from_chain(chain).map_err(|e| e.to_string())
+    } else {
+        Err(format!(
+            "the chain has {} moving joints; the generic closed form is chosen for {}",
+            chain.dof(),
+            subproblem::FAMILY_DOF
+        ))
+    };
+    match generic {
         Ok(solver) => {
             let why = format!(
                 "{}: the generic closed form (geometric subproblems) gives every branch; not the UR closed form: {not_ur}",
@@ -108,7 +120,7 @@ pub(crate) fn choose(chain: &Chain) -> (IkSolver, String) {
         Err(not_decomposable) => (
             IkSolver::Numeric(NumericIk::default()),
             format!(
-                "no closed form: {not_ur}; not decomposable: {not_decomposable}; the generic numerical solver (damped least squares with restarts, one solution per pose) answers"
+                "no closed form: {not_ur}; no generic closed form: {not_decomposable}; the generic numerical solver (damped least squares with restarts, one solution per pose) answers"
             ),
         ),
     }
