@@ -56,6 +56,9 @@ pub use robot::{
     CollisionReport, IkSolver, NoSolution, Robot, RobotBuilder, RobotError, Solution, Solutions,
     built_in_names,
 };
+/// The generic solver's family ([`IkSolver::family`]) and its reason for no solution
+/// ([`NoSolution::Generic`]).
+pub use subproblem::{Family, NoSolution as GenericNoSolution};
 pub use ur_analytic::{Branch, Sign, Singularity, Unreachable};
 
 /// Everything a user of the library names: `use dqk::prelude::*;`.

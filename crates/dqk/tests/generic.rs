@@ -122,6 +122,19 @@ fn the_solver_is_chosen_once_and_named_by_its_family() {
     assert_eq!(Robot::new("ur10e").unwrap().solver().name(), "closed-form");
 }
 
+/// `dqk info ARGS…` names the numerical solver, no family, and why no generic closed form.
+fn assert_info_is_numeric(args: &[&str]) {
+    let mut all = vec!["info"];
+    all.extend_from_slice(args);
+    let run = dqk(&all, "");
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let info = run.json();
+    assert_eq!(info["ik"]["solver"], "numeric");
+    assert!(info["ik"].get("family").is_none());
+    let reason = info["ik"]["reason"].as_str().unwrap();
+    assert!(reason.contains("no generic closed form"), "{reason}");
+}
+
 #[test]
 fn an_arm_of_no_family_gets_the_numerical_solver_with_both_reasons() {
     let wrist = Robot::builder("ur5").tip("wrist_2_link").build().unwrap();
@@ -134,17 +147,7 @@ fn an_arm_of_no_family_gets_the_numerical_solver_with_both_reasons() {
         "{why}"
     );
 
-    let run = dqk(&["info", "--robot", "ur5", "--tip", "wrist_2_link"], "");
-    assert_eq!(run.code, 0, "{}", run.stderr);
-    let info = run.json();
-    assert_eq!(info["ik"]["solver"], "numeric");
-    assert!(info["ik"].get("family").is_none());
-    assert!(
-        info["ik"]["reason"]
-            .as_str()
-            .unwrap()
-            .contains("no generic closed form")
-    );
+    assert_info_is_numeric(&["--robot", "ur5", "--tip", "wrist_2_link"]);
 }
 
 /// Six revolute joints whose axes neither meet nor are parallel anywhere.
@@ -185,18 +188,8 @@ fn a_six_joint_arm_of_no_family_stays_numeric_and_says_why() {
     let file = std::env::temp_dir().join(format!("dqk-generic-skew-{}.urdf", std::process::id()));
     std::fs::write(&file, SKEW_URDF).unwrap();
     let path = file.to_string_lossy().into_owned();
-    let info = dqk(&["info", "--robot", &path], "");
+    assert_info_is_numeric(&["--robot", &path]);
     let _ = std::fs::remove_file(&file);
-    assert_eq!(info.code, 0, "{}", info.stderr);
-    let info = info.json();
-    assert_eq!(info["ik"]["solver"], "numeric");
-    assert!(info["ik"].get("family").is_none());
-    assert!(
-        info["ik"]["reason"]
-            .as_str()
-            .unwrap()
-            .contains("no generic closed form")
-    );
 }
 
 proptest! {
