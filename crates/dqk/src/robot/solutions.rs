@@ -35,8 +35,9 @@ impl Solution {
         &self.joints
     }
 
-    /// The closed-form branch (shoulder, wrist, elbow signs) — `None` for a numerical
-    /// solution, which belongs to no enumerated branch.
+    /// The UR closed form's branch (shoulder, wrist, elbow signs) — `None` for a numerical
+    /// solution, which belongs to no enumerated branch, and for the generic closed form,
+    /// whose families have no common naming of branches.
     ///
     /// ```
     /// let arm = dqk::Robot::builder("ur5").tip("wrist_2_link").build().unwrap();
@@ -48,8 +49,8 @@ impl Solution {
         self.branch
     }
 
-    /// The singular configurations the solution sits at, as the closed form detects them;
-    /// `None` for a numerical solution (the numerical solver does not classify them).
+    /// The singular configurations the solution sits at, as the UR closed form detects
+    /// them; `None` for the numerical and the generic solvers (they do not classify them).
     ///
     /// ```
     /// let arm = dqk::Robot::new("ur5").unwrap();
