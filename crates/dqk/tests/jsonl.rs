@@ -149,15 +149,10 @@ fn text_mode_prints_a_header_and_one_row_per_line() {
 
 /// A deterministic joint vector away from singular configurations, inside (−π, π).
 fn streaming_joints(k: u64) -> [f64; 6] {
-    let mut state = k
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(k);
     std::array::from_fn(|i| {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        let unit = (state >> 11) as f64 / (1u64 << 53) as f64; // [0, 1)
-        let v = (unit * 2.0 - 1.0) * 3.0;
+        let v: f64 = rng.random_range(-3.0..3.0);
         if (i == 2 || i == 4) && v.abs() < 0.2 {
             v + 0.4
         } else {

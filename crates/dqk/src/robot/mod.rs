@@ -11,7 +11,7 @@ mod source;
 use std::path::PathBuf;
 use std::sync::{Arc, OnceLock};
 
-use chain::{Chain, Link};
+use chain::{Chain, JointLimits, Link};
 use collide::{CollisionModel, Verdict};
 use dq_core::UnitDualQuaternion;
 use subproblem::{GenericSolver, JointSolutions};
@@ -36,34 +36,6 @@ enum Pick {
     Sorted,
     /// Only the branch nearest the seed.
     Nearest,
-}
-
-/// Moves each revolute joint of `q` to its 2π variant nearest `reference` among those
-/// within the joint's limits (a joint without limits: the variant nearest `reference`);
-/// false when some joint has no variant within its limits.
-// The limit and 2π-variant code shared by every solver (`chain::turns`) replaces this once
-// its branch is merged.
-fn nearest_allowed_turns(q: &mut [f64], reference: &[f64], joints: &[chain::Joint]) -> bool {
-    use std::f64::consts::TAU;
-    for ((value, target), joint) in q.iter_mut().zip(reference).zip(joints) {
-        let nearest = *value + TAU * ((target - *value) / TAU).round();
-        let Some(limits) = joint.limits() else {
-            *value = nearest;
-            continue;
-        };
-        let allowed = if limits.contains(nearest) {
-            nearest
-        } else if nearest < limits.lower {
-            *value + TAU * ((limits.lower - *value) / TAU).ceil()
-        } else {
-            *value + TAU * ((limits.upper - *value) / TAU).floor()
-        };
-        if !limits.contains(allowed) {
-            return false;
-        }
-        *value = allowed;
-    }
-    true
 }
 
 /// A robot arm: the kinematic chain from its base link to its tip link, a tool centre
@@ -457,12 +429,25 @@ impl Robot {
                 *r = *s;
             }
         }
+        let open = JointLimits {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+        };
+        let limits: [JointLimits; subproblem::FAMILY_DOF] = core::array::from_fn(|i| {
+            self.chain
+                .joints()
+                .get(i)
+                .and_then(chain::Joint::limits)
+                .unwrap_or(open)
+        });
         let mut found = JointSolutions::new();
         solver.solve_into(target, &reference, &mut found);
         let mut dropped = 0;
         for s in &found {
             let mut moved = *s;
-            if nearest_allowed_turns(&mut moved.q, &reference, self.chain.joints()) {
+            // The same 2π-variant choice as the UR closed form's (`chain::turns`).
+            chain::turns::nearest_turns(&mut moved.q, &reference, &limits);
+            if chain::turns::within_limits(&moved.q, &limits) {
                 out.push_generic(&moved, self.dof());
             } else {
                 dropped += 1;
