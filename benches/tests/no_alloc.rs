@@ -1,7 +1,8 @@
 //! The hot paths do not allocate: forward kinematics (tip and every link), the Jacobian,
-//! the closed-form IK (bare and checked, returned or into a kept list), and collision
-//! queries with a reused scratch are run under a global allocator that counts, and the
-//! count must not move.
+//! the closed-form IK (bare and checked, returned or into a kept list), the generic
+//! analytic IK, `Robot::ik_into` with a kept list (UR closed form and generic solver), and
+//! collision queries with a reused scratch are run under a global allocator that counts,
+//! and the count must not move.
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -63,6 +64,25 @@ fn hot_paths_do_not_allocate() {
     // Warm up once, so lazily built state (if any) is not counted.
     let _ = model.check(&qs[0], &mut scratch);
 
+    let generic = subproblem::GenericSolver::from_chain(&urdf_chain).unwrap();
+    let mut generic_kept = subproblem::JointSolutions::new();
+    let kuka_path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../crates/dqk/tests/data/kr6_r900.urdf"
+    );
+    let ur_robot = dqk::Robot::new("ur5").unwrap();
+    let kuka = dqk::Robot::from_urdf_file(kuka_path).build().unwrap();
+    assert!(kuka.solver().family().is_some(), "{}", kuka.solver_reason());
+    let kuka_poses: Vec<_> = qs.iter().map(|q| kuka.fk(q).unwrap()).collect();
+    let mut robot_kept = dqk::Solutions::new();
+    // Warm up once: a kept list grows its storage on first use, then reuses it.
+    for p in &poses {
+        ur_robot.ik_into(p, &mut robot_kept).unwrap();
+    }
+    for p in &kuka_poses {
+        kuka.ik_into(p, &mut robot_kept).unwrap();
+    }
+
     let mut sink = 0.0;
     let mut kept = IkSolutions::new();
     let counts = [
@@ -120,6 +140,33 @@ fn hot_paths_do_not_allocate() {
             allocations_in(|| {
                 qs.iter().zip(&poses).for_each(|(q, p)| {
                     sink += solver.nearest(p, q, &[1.0; 6]).map_or(0.0, |s| s.joints[0]);
+                })
+            }),
+        ),
+        (
+            "GenericSolver::solve_into",
+            allocations_in(|| {
+                poses.iter().for_each(|p| {
+                    generic.solve_into(p, &[0.0; 6], &mut generic_kept);
+                    sink += generic_kept.len() as f64;
+                })
+            }),
+        ),
+        (
+            "Robot::ik_into (UR)",
+            allocations_in(|| {
+                poses.iter().for_each(|p| {
+                    ur_robot.ik_into(p, &mut robot_kept).unwrap();
+                    sink += robot_kept.len() as f64;
+                })
+            }),
+        ),
+        (
+            "Robot::ik_into (generic)",
+            allocations_in(|| {
+                kuka_poses.iter().for_each(|p| {
+                    kuka.ik_into(p, &mut robot_kept).unwrap();
+                    sink += robot_kept.len() as f64;
                 })
             }),
         ),
